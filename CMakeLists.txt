@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(opendraw LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(GTest REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+# Everything but main() goes into one library that the tool, the tests and the benchmarks share.
+file(GLOB_RECURSE OPENDRAW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+list(FILTER OPENDRAW_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
+add_library(opendraw_core STATIC ${OPENDRAW_SOURCES})
+target_include_directories(opendraw_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(opendraw_core PUBLIC Eigen3::Eigen yaml-cpp)
+
+add_executable(opendraw src/app/main.cpp)
+target_link_libraries(opendraw PRIVATE opendraw_core)
+
+enable_testing()
+include(GoogleTest)
+
+# Fast suite: every commit. Long suite (label "long"): N = 160 steady state and similar.
+file(GLOB OPENDRAW_FAST_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.cpp)
+add_executable(opendraw_tests ${OPENDRAW_FAST_TESTS})
+target_link_libraries(opendraw_tests PRIVATE opendraw_core GTest::gtest_main)
+target_compile_definitions(opendraw_tests PRIVATE
+  OPENDRAW_BIN="$<TARGET_FILE:opendraw>"
+  OPENDRAW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(opendraw_tests opendraw)
+gtest_discover_tests(opendraw_tests PROPERTIES LABELS fast DISCOVERY_TIMEOUT 60)
+
+file(GLOB OPENDRAW_LONG_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/long_*.cpp)
+if(OPENDRAW_LONG_TESTS)
+  add_executable(opendraw_long_tests ${OPENDRAW_LONG_TESTS})
+  target_link_libraries(opendraw_long_tests PRIVATE opendraw_core GTest::gtest_main)
+  target_compile_definitions(opendraw_long_tests PRIVATE OPENDRAW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(opendraw_long_tests PROPERTIES LABELS long DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs opendraw's build and test dependencies from Debian packages (idempotent).
+# Used by the README's commands and by .ci/run, so a fresh Debian 12 machine needs nothing else.
+set -euo pipefail
+packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libyaml-cpp-dev
+          libgtest-dev libgmock-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "opendraw: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,123 @@
+// The validated, immutable description of one run, in SI units. Only scene/loader.cpp builds it
+// from YAML; everything downstream reads these typed values.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace opendraw {
+
+enum class Experiment { open_draw, buckling };
+enum class IntegratorKind { richardson_euler };
+
+// Time envelope of a perturbation (Sec 3.3, Fig 13/15): 0 before start_s, ramps in over ramp_s,
+// stays at 1 until start_s + duration_s, ramps out over ramp_s, 0 afterwards.
+enum class RampShape { step, linear, exponential };
+
+// Which quantity a perturbation scales. Material quantities (E, grammage, nu, roll-1 adhesion)
+// apply to material entering at roll 1 while active (P6); roll quantities act at once.
+enum class PerturbedQuantity { youngs_modulus, grammage, viscosity, adhesion_roll1, draw, machine_speed };
+
+struct Perturbation {
+    PerturbedQuantity quantity = PerturbedQuantity::youngs_modulus;
+    RampShape shape = RampShape::step;
+    double start_s = 0.0;
+    double duration_s = 0.0;  // from start_s to the beginning of the ramp-out
+    double ramp_s = 0.0;      // ramp-in and ramp-out time (ignored for step)
+    double factor = 1.0;      // value at full strength relative to nominal
+};
+
+// Air gust of Eq. (16) / P12, switched on by a positive speed.
+struct AirGust {
+    double speed_m_per_s = 0.0;
+    double direction_deg = 90.0;  // direction of the air flow, counter-clockwise from +x
+    double frequency_Hz = 0.0;    // pressure oscillation cos(2 pi f t); 0 = steady
+    double drag_coefficient = 1.17;
+    double air_density_kg_per_m3 = 1.293;
+    RampShape shape = RampShape::step;
+    double start_s = 0.0;
+    double duration_s = std::numeric_limits<double>::infinity();
+    double ramp_s = 0.0;
+};
+
+struct Geometry {
+    double center_distance_m = 1.38;  // L
+    double roll1_radius_m = 0.675;    // r1
+    double roll2_radius_m = 0.675;    // r2
+    double machine_angle_rad = 0.0;   // theta (YAML in degrees)
+};
+
+struct Machine {
+    double speed_m_per_s = 1400.0 / 60.0;  // v2 (YAML in m/min)
+    double draw = 0.03;                    // (v2 - v1)/v1
+};
+
+struct Adhesion {
+    double roll1_N_per_m = 7.8;  // W_a' of roll 1 (J/m^2 = N/m)
+    double roll2_N_per_m = std::numeric_limits<double>::infinity();
+};
+
+struct WebMaterial {
+    double density_kg_per_m3 = 1176.0;
+    double thickness_m = 100e-6;
+    double width_m = 8.6;
+    double youngs_modulus_Pa = 3.5e7;
+    double viscosity_m2_per_s = 10.0;
+    double break_strain = 0.04;
+};
+
+struct Forces {
+    bool bending = true;
+    bool viscous_bending = true;
+    bool gravity = true;
+    bool air_friction = true;
+    bool contact = true;
+    double gravity_m_per_s2 = 9.81;
+    double air_viscosity_Pa_s = 18.7e-6;
+    double contact_radius_factor = 0.99;  // P13
+    AirGust air_gust;
+};
+
+struct Numerics {
+    int nodes = 40;
+    IntegratorKind integrator = IntegratorKind::richardson_euler;
+    double macro_step_s = 0.0;  // 0 = chosen from the stability bound (auto)
+    double step_safety = 0.8;   // fraction of the stability bound used by auto
+    int extrapolations = 2;
+};
+
+struct TimeControl {
+    double end_s = 1.0;
+    double sample_interval_s = 1e-3;
+    bool stop_at_break = true;
+};
+
+struct Outputs {
+    std::vector<double> profile_times_s;
+};
+
+struct Buckling {
+    double compression = 0.25;
+    int nodes = 41;
+    double length_m = 0.1;
+    double residual_N = 1e-10;
+};
+
+struct Scene {
+    std::string name;         // output folder name
+    std::string source_file;  // for messages
+    Experiment experiment = Experiment::open_draw;
+    Geometry geometry;
+    Machine machine;
+    Adhesion adhesion;
+    WebMaterial web;
+    Forces forces;
+    Numerics numerics;
+    TimeControl time;
+    Outputs outputs;
+    Buckling buckling;
+    std::vector<Perturbation> perturbations;
+};
+
+}  // namespace opendraw
