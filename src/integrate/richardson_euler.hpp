@@ -1,0 +1,45 @@
+// The paper's integrator (Sec 2.1): explicit Euler (Eq. 3) over a macro step with 1, 2, 4, ...,
+// 2^m substeps, then repeated Richardson extrapolation
+//   A_{j,n} = A_{j,n-1} + (A_{j,n-1} - A_{j-1,n-1}) / (2^n - 1),
+// returning A_{m,m} (order m + 1). The event conditions of the system are tested at every
+// substep of the finest sequence; if one is crossed, the macro step is cut back to that substep
+// so the caller can apply the event there (P14).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "integrate/ode_system.hpp"
+
+namespace opendraw {
+
+class RichardsonEuler {
+public:
+    explicit RichardsonEuler(int extrapolations);
+
+    struct Result {
+        double dt_taken;
+        bool cut_at_event;
+    };
+    // Advances y from t over at most dt. f0 must hold the derivative at (t, y). Counts RHS calls.
+    Result step(OdeSystem& sys, double t, Eigen::VectorXd& y, const Eigen::VectorXd& f0, double dt);
+
+    int extrapolations() const { return m_; }
+    long rhs_evaluations() const { return rhs_; }
+    // Largest x such that the scheme's stability polynomial R satisfies |R(-s)| <= 1 on [0, x]:
+    // a macro step is stable on a real decay rate lambda if dt * lambda <= x.
+    static double real_stability_limit(int extrapolations);
+
+private:
+    // Euler with 2^level substeps over [t, t + dt]. On the finest level, stops early at the first
+    // substep whose state crosses an event and returns how many substeps it took (else 2^level).
+    int euler_sequence(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0,
+                       double dt, int level, bool watch_events, Eigen::VectorXd& out);
+
+    int m_;
+    long rhs_ = 0;
+    std::vector<Eigen::VectorXd> table_;
+    Eigen::VectorXd f_;
+};
+
+}  // namespace opendraw

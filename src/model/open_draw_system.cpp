@@ -1,0 +1,179 @@
+#include "model/open_draw_system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "boundary/events.hpp"
+#include "boundary/rolls.hpp"
+#include "forces/forces.hpp"
+#include "model/perturbations.hpp"
+
+namespace opendraw {
+
+OpenDrawSystem::OpenDrawSystem(const Model& model, WebState& state) : model_(model), state_(state) { rebuild(); }
+
+void OpenDrawSystem::rebuild() {
+    const Model& m = model_;
+    n_ = state_.nodes();
+    const int n = n_;
+    auto fit = [](std::vector<double>& v, int size) {
+        if (static_cast<int>(v.size()) < size) v.resize(size + size / 2 + 8);  // headroom: fewer regrowths
+    };
+    for (auto* v : {&mass_, &inv_mass_, &kappa_num_, &viscous_bend_, &x_, &y_, &vx_, &vy_, &fx_, &fy_})
+        fit(*v, n);
+    for (auto* v : {&bond_stiffness_, &bond_damping_, &bond_dx_, &bond_dy_, &bond_len_}) fit(*v, n);
+
+    const double WT = m.width_m * m.thickness_m;
+    const double T3W = m.thickness_m * m.thickness_m * m.thickness_m * m.width_m;
+    for (int i = 0; i < n; ++i) {
+        mass_[i] = state_.node_density[i] * m.a0 * WT;  // Eq. (1)
+        inv_mass_[i] = 1.0 / mass_[i];
+    }
+    for (int j = 0; j + 1 < n; ++j) {
+        const double rho_bond = 0.5 * (state_.node_density[j] + state_.node_density[j + 1]);  // P6
+        bond_stiffness_[j] = state_.bond_modulus[j] * WT / m.a0;                            // lambda, Sec 2.3
+        bond_damping_[j] = state_.bond_viscosity[j] * rho_bond * WT / m.a0;                 // b, Sec 2.3
+    }
+    for (int c = 1; c + 1 < n; ++c) {
+        const double E_c = 0.5 * (state_.bond_modulus[c - 1] + state_.bond_modulus[c]);
+        const double nu_c = 0.5 * (state_.bond_viscosity[c - 1] + state_.bond_viscosity[c]);
+        // kappa_c = E_c T^3 W / (12 a0 (1 + eps_c)) with 1 + eps_c = (l1 + l2) / (2 a0)  (Eq. 8)
+        kappa_num_[c] = E_c * T3W / 6.0;
+        viscous_bend_[c] = nu_c * state_.node_density[c] * T3W / (12.0 * m.a0);  // Eq. (9)
+    }
+    frame_ = WebFrame{n, x_.data(), y_.data(), vx_.data(), vy_.data(), bond_dx_.data(), bond_dy_.data(),
+                      bond_len_.data(), fx_.data(), fy_.data()};
+}
+
+void OpenDrawSystem::unpack(double t, const Eigen::VectorXd& y) {
+    const Model& m = model_;
+    const int n = n_, k = n - 2;
+    const PackedLayout lay{k};
+    std::copy_n(y.data() + lay.x(), k, x_.data() + 1);
+    std::copy_n(y.data() + lay.y(), k, y_.data() + 1);
+    std::copy_n(y.data() + lay.vx(), k, vx_.data() + 1);
+    std::copy_n(y.data() + lay.vy(), k, vy_.data() + 1);
+    const double phi0 = y[kPhi0], psi = y[kPsiEnd];
+    const Vec2 r0 = on_roll1(m.r1, phi0), v0 = roll1_surface_velocity(m.v1_at(t), phi0);
+    const Vec2 re = on_roll2(m.L, m.r2, psi), ve = roll2_surface_velocity(m.v2_at(t), psi);
+    x_[0] = r0.x, y_[0] = r0.y, vx_[0] = v0.x, vy_[0] = v0.y;
+    x_[n - 1] = re.x, y_[n - 1] = re.y, vx_[n - 1] = ve.x, vy_[n - 1] = ve.y;
+}
+
+void OpenDrawSystem::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) {
+    const Model& m = model_;
+    const int n = n_, k = n - 2;
+    unpack(t, y);
+    std::fill_n(fx_.data(), n, 0.0);
+    std::fill_n(fy_.data(), n, 0.0);
+
+    compute_bond_geometry(frame_);
+    add_kelvin_voigt(frame_, bond_stiffness_.data(), bond_damping_.data(), m.a0);
+    if (m.bending || m.viscous_bending)
+        add_bending(frame_, kappa_num_.data(), viscous_bend_.data(), m.bending, m.viscous_bending);
+    if (m.gravity) add_gravity(frame_, mass_.data(), m.gravity_x, m.gravity_y, 0, n);
+    const double v2 = m.v2_at(t);
+    if (m.air_friction) add_air_friction(frame_, m.air_friction_N_per_m_per_speed * v2);
+    if (m.gust_on) {
+        const AirGust& g = m.gust;
+        const double strength = envelope(g.shape, g.start_s, g.duration_s, g.ramp_s, t);
+        if (strength > 0.0) {
+            const double dir = g.direction_deg * std::numbers::pi / 180.0;
+            const double amplitude = 0.5 * g.air_density_kg_per_m3 * g.speed_m_per_s * g.speed_m_per_s *
+                                     g.drag_coefficient * m.a0 * m.width_m *
+                                     std::cos(2.0 * std::numbers::pi * g.frequency_Hz * t) * strength;
+            add_air_gust(frame_, amplitude, std::cos(dir), std::sin(dir));
+        }
+    }
+    if (m.contact) {
+        add_roll_contact(frame_, 0.0, 0.0, m.r1, m.contact_A1, m.contact_radius_factor);
+        add_roll_contact(frame_, m.L, 0.0, m.r2, m.contact_A2, m.contact_radius_factor);
+    }
+
+    const PackedLayout lay{k};
+    dydt.resize(lay.dim());
+    const double v1 = m.v1_at(t);
+    dydt[kPhi0] = -v1 / m.r1;      // roll 1 clockwise
+    dydt[kPsiEnd] = v2 / m.r2;     // roll 2 counter-clockwise
+    double* d = dydt.data();
+    for (int i = 0; i < k; ++i) {
+        d[lay.x() + i] = vx_[i + 1];
+        d[lay.y() + i] = vy_[i + 1];
+        d[lay.vx() + i] = fx_[i + 1] * inv_mass_[i + 1];
+        d[lay.vy() + i] = fy_[i + 1] * inv_mass_[i + 1];
+    }
+    probe_events(t, y);
+}
+
+void OpenDrawSystem::probe_events(double t, const Eigen::VectorXd& y) {
+    const Model& m = model_;
+    const int n = n_;
+    Probe& p = probe_;
+    // P14: normal component of bond + bending + gravity on node 0, plus its centrifugal m v1^2 / r1.
+    // Only those terms have been added to node 0 (air and contact act on free nodes only).
+    const double phi0 = y[kPhi0];
+    const double v1 = m.v1_at(t);
+    p.roll1_normal_force_N = std::cos(phi0) * fx_[0] + std::sin(phi0) * fy_[0] + mass_[0] * v1 * v1 / m.r1;
+    p.roll1_threshold_N = state_.node_adhesion[0] * m.width_m;
+    if (std::isfinite(m.roll2_adhesion_N_per_m)) {
+        const double psi = y[kPsiEnd];
+        const double v2 = m.v2_at(t);
+        p.roll2_normal_force_N = std::cos(psi) * fx_[n - 1] + std::sin(psi) * fy_[n - 1] +
+                                 mass_[n - 1] * v2 * v2 / m.r2;
+        p.roll2_threshold_N = m.roll2_adhesion_N_per_m * m.width_m;
+    } else {
+        p.roll2_normal_force_N = 0.0;
+        p.roll2_threshold_N = 1.0;
+    }
+    // P15: the most upstream free node inside roll 2.
+    p.attach_node = -1;
+    const double r2sq = m.r2 * m.r2;
+    for (int i = 1; i + 1 < n; ++i) {
+        const double dx = x_[i] - m.L;
+        if (dx * dx + y_[i] * y_[i] < r2sq) {
+            p.attach_node = i;
+            break;
+        }
+    }
+    // Observables and sanity: largest strain, and a finite state (a NaN compares false above).
+    double eps_max = -1e300;
+    int arg = 0;
+    for (int j = 0; j + 1 < n; ++j) {
+        const double eps = bond_len_[j] / m.a0 - 1.0;
+        if (eps > eps_max) eps_max = eps, arg = j;
+    }
+    p.eps_max = eps_max;
+    p.eps_max_bond = arg;
+    p.eps_T = n >= 2 ? bond_len_[n - 2] / m.a0 - 1.0 : 0.0;
+    p.finite = true;
+    p.first_nonfinite_node = -1;
+    for (int i = 0; i < n; ++i) {
+        if (!std::isfinite(x_[i] + y_[i] + vx_[i] + vy_[i] + fx_[i] + fy_[i])) {
+            p.finite = false;
+            p.first_nonfinite_node = i;
+            break;
+        }
+    }
+    if (!p.finite) p.attach_node = -1, p.roll1_normal_force_N = 0.0, p.roll2_normal_force_N = 0.0;
+}
+
+bool OpenDrawSystem::apply_events(double t) {
+    const Probe p = probe_;
+    bool changed = false;
+    if (p.attach_node >= 1) {
+        attach_to_roll2(model_, state_, t, p.attach_node);
+        changed = true;
+    } else if (p.release2()) {
+        release_from_roll2(model_, state_, t, bond_len_[n_ - 2]);
+        changed = true;
+    }
+    if (p.release1()) {
+        release_from_roll1(model_, state_, t);
+        changed = true;
+    }
+    if (changed) rebuild();
+    return changed;
+}
+
+}  // namespace opendraw

@@ -1,0 +1,65 @@
+// The open-draw web as an ODE system: sums the enabled force terms (P7-P13), keeps the end nodes
+// on their rolls (P4) and probes the release / attach conditions (P14, P15) at every evaluation.
+#pragma once
+
+#include <vector>
+
+#include "forces/web_frame.hpp"
+#include "integrate/ode_system.hpp"
+#include "model/model.hpp"
+#include "model/web_state.hpp"
+
+namespace opendraw {
+
+// Event and observable quantities of the last evaluated state.
+struct Probe {
+    double roll1_normal_force_N = 0;  // F_n of P14 on node 0
+    double roll1_threshold_N = 0;     // W_a' W of node 0's material
+    double roll2_normal_force_N = 0;
+    double roll2_threshold_N = 0;
+    int attach_node = -1;             // most upstream free node inside roll 2, or -1
+    double eps_T = 0;                 // P17
+    double eps_max = 0;
+    int eps_max_bond = 0;
+    bool finite = true;
+    int first_nonfinite_node = -1;
+    bool release1() const { return roll1_normal_force_N > roll1_threshold_N; }
+    bool release2() const { return roll2_normal_force_N > roll2_threshold_N; }
+    bool any_event() const { return release1() || release2() || attach_node >= 0; }
+};
+
+class OpenDrawSystem final : public OdeSystem {
+public:
+    OpenDrawSystem(const Model& model, WebState& state);
+
+    void derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) override;
+    bool event_pending() const override { return probe_.any_event(); }
+
+    // Recompute per-node and per-bond coefficients after the node count or material changed.
+    void rebuild();
+    // Apply every pending event of the last probe at time t to the state (attach before release).
+    // Returns true if the topology changed; the caller re-evaluates the derivative.
+    bool apply_events(double t);
+
+    const Probe& probe() const { return probe_; }
+    // Positions/velocities of all nodes of the last evaluated state, and its bond geometry.
+    const WebFrame& frame() const { return frame_; }
+    const Model& model() const { return model_; }
+    const WebState& state() const { return state_; }
+
+private:
+    void unpack(double t, const Eigen::VectorXd& y);
+    void probe_events(double t, const Eigen::VectorXd& y);
+
+    const Model& model_;
+    WebState& state_;
+    int n_ = 0;
+    // Coefficients of the current topology.
+    std::vector<double> mass_, inv_mass_, bond_stiffness_, bond_damping_, kappa_num_, viscous_bend_;
+    // Work buffers of one evaluation.
+    std::vector<double> x_, y_, vx_, vy_, fx_, fy_, bond_dx_, bond_dy_, bond_len_;
+    WebFrame frame_;
+    Probe probe_;
+};
+
+}  // namespace opendraw

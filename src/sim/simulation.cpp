@@ -1,0 +1,170 @@
+#include "sim/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "integrate/richardson_euler.hpp"
+#include "model/initial_state.hpp"
+#include "model/model.hpp"
+#include "model/open_draw_system.hpp"
+#include "sim/status.hpp"
+
+namespace opendraw {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+constexpr double kSanityStrain = 1.0;  // a bond stretched to twice its rest length is not physics
+constexpr int kMaxNodes = 100000;
+
+class ProgressLine {
+public:
+    ProgressLine(bool on, double end_s) : on_(on), end_s_(end_s), start_(Clock::now()), last_(start_) {}
+    void update(double t) {
+        if (!on_) return;
+        const auto now = Clock::now();
+        if (std::chrono::duration<double>(now - last_).count() < 0.25) return;
+        last_ = now;
+        const double elapsed = seconds_since(start_);
+        const double frac = t / end_s_;
+        const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
+        std::fprintf(stderr, "\r  t = %.4f / %.4f s  %5.1f%%  elapsed %.0f s  ETA %.0f s   ", t, end_s_,
+                     100.0 * frac, elapsed, eta);
+        printed_ = true;
+    }
+    ~ProgressLine() {
+        if (printed_) std::fprintf(stderr, "\r%*s\r", 72, "");
+    }
+
+private:
+    bool on_;
+    double end_s_;
+    Clock::time_point start_, last_;
+    bool printed_ = false;
+};
+
+}  // namespace
+
+double auto_macro_step(const Scene& scene) {
+    const Model m = make_model(scene);
+    const PerturbationSet& p = m.perturbations;
+    const double nu = m.viscosity_m2_per_s * p.max_multiplier(PerturbedQuantity::viscosity);
+    const double e_star = m.youngs_modulus_Pa * p.max_multiplier(PerturbedQuantity::youngs_modulus) /
+                          m.density_kg_per_m3;
+    const double fastest_rate = 4.0 * nu / (m.a0 * m.a0) + 2.0 * std::sqrt(e_star) / m.a0;
+    return scene.numerics.step_safety * RichardsonEuler::real_stability_limit(scene.numerics.extrapolations) /
+           fastest_rate;
+}
+
+RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, const RunOptions& opts) {
+    const auto wall0 = Clock::now();
+    const Model model = make_model(scene);
+    WebState state = make_initial_state(model);
+    OpenDrawSystem sys(model, state);
+    RichardsonEuler stepper(scene.numerics.extrapolations);
+    RunResult result;
+    result.macro_step_s = scene.numerics.macro_step_s > 0 ? scene.numerics.macro_step_s : auto_macro_step(scene);
+    const double dt = result.macro_step_s;
+    const double end_s = scene.time.end_s;
+    const double sample_s = scene.time.sample_interval_s;
+    std::vector<double> profile_times = scene.outputs.profile_times_s;
+    std::sort(profile_times.begin(), profile_times.end());
+    std::size_t next_profile = 0;
+    long next_sample = 0;
+    long rhs_outside = 0;
+
+    double t = 0.0;
+    Eigen::VectorXd f0;
+    sys.derivative(t, state.y, f0);
+    ++rhs_outside;
+
+    std::vector<double> hist_t, hist_eps, hist_phi;
+    Snapshot snap;
+    ProgressLine progress(opts.progress, end_s);
+    bool broke = false, diverged = false;
+
+    for (;;) {
+        // Events found at the end of the last step (or inside it, where the stepper cut it short).
+        for (int guard = 0; guard < 8 && sys.probe().any_event(); ++guard) {
+            const long releases_before = state.releases, attachments_before = state.attachments;
+            if (!sys.apply_events(t)) break;
+            sys.derivative(t, state.y, f0);
+            ++rhs_outside;
+            if (state.attachments != attachments_before)
+                for (Observer* o : observers) o->on_attach(t);
+            if (state.releases != releases_before)
+                for (Observer* o : observers) o->on_release(t, state.phi1_rad);
+        }
+        const Probe& probe = sys.probe();
+        if (!probe.finite || probe.eps_max > kSanityStrain || state.nodes() > kMaxNodes || state.nodes() < 3) {
+            char buf[256];
+            if (!probe.finite)
+                std::snprintf(buf, sizeof buf, "numerical divergence at t = %.9g s: node %d has a non-finite state",
+                              t, probe.first_nonfinite_node);
+            else if (probe.eps_max > kSanityStrain)
+                std::snprintf(buf, sizeof buf,
+                              "numerical divergence at t = %.9g s: bond %d (nodes %d-%d) reached strain %.3g",
+                              t, probe.eps_max_bond, probe.eps_max_bond, probe.eps_max_bond + 1, probe.eps_max);
+            else
+                std::snprintf(buf, sizeof buf, "numerical divergence at t = %.9g s: node count %d out of range",
+                              t, state.nodes());
+            result.message = buf;
+            diverged = true;
+            break;
+        }
+        if (!broke && probe.eps_max > model.break_strain) {
+            broke = true;
+            result.break_time_s = t;
+        }
+
+        const double sample_t = next_sample * sample_s;
+        if (t >= sample_t) {
+            take_snapshot(sys, t, snap);
+            for (Observer* o : observers) o->on_sample(snap);
+            hist_t.push_back(t);
+            hist_eps.push_back(snap.eps_T);
+            hist_phi.push_back(snap.phi1_deg);
+            ++next_sample;
+        }
+        while (next_profile < profile_times.size() && t >= profile_times[next_profile]) {
+            take_snapshot(sys, t, snap);
+            for (Observer* o : observers) o->on_profile_time(snap);
+            ++next_profile;
+        }
+        if (t >= end_s || (broke && scene.time.stop_at_break)) break;
+
+        double stop = std::min(end_s, next_sample * sample_s);
+        if (next_profile < profile_times.size()) stop = std::min(stop, profile_times[next_profile]);
+        const bool lands = stop - t <= dt;
+        const auto r = stepper.step(sys, t, state.y, f0, lands ? stop - t : dt);
+        t = (lands && !r.cut_at_event) ? stop : t + r.dt_taken;
+        state.t = t;
+        sys.derivative(t, state.y, f0);
+        ++rhs_outside;
+        ++result.steps;
+        if ((result.steps & 1023) == 0) progress.update(t);
+    }
+
+    // After a divergence snap keeps the last sampled state, the last one known to be finite.
+    if (!diverged) take_snapshot(sys, t, snap);
+    if (diverged) {
+        result.status = "diverged";
+    } else if (broke) {
+        result.status = "break";
+    } else {
+        result.status = classify_run(hist_t, hist_eps, hist_phi, model.draw_at(t));
+    }
+    result.t_end_s = t;
+    result.final_state = snap;
+    result.rhs_evaluations = stepper.rhs_evaluations() + rhs_outside;
+    result.wall_s = seconds_since(wall0);
+    return result;
+}
+
+}  // namespace opendraw

@@ -1,0 +1,36 @@
+// The open-draw run loop: steps the system with the chosen integrator, applies release/attach
+// events where the stepper stops for them, samples observers at exact output instants, and
+// watches for a break (P17 eps_max over the break strain) and for numerical divergence.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scene/scene.hpp"
+#include "sim/observer.hpp"
+
+namespace opendraw {
+
+struct RunResult {
+    std::string status;  // steady | transient | break | diverged | completed
+    double t_end_s = 0;
+    double break_time_s = -1;
+    std::string message;  // for diverged: time and node
+    long steps = 0;
+    long rhs_evaluations = 0;
+    double macro_step_s = 0;
+    double wall_s = 0;
+    Snapshot final_state;
+};
+
+struct RunOptions {
+    bool progress = false;  // a progress line on stderr (the caller decides whether it is a terminal)
+};
+
+RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, const RunOptions& opts = {});
+
+// Macro step used when numerics.macro_step_s is auto: step_safety times the stability limit of
+// the scheme on the fastest decay rate of the chain, 4 nu / a0^2 (+ the elastic rate 2 sqrt(E/rho) / a0).
+double auto_macro_step(const Scene& scene);
+
+}  // namespace opendraw
