@@ -87,7 +87,7 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
     std::vector<double> hist_t, hist_eps, hist_phi;
     Snapshot snap;
     ProgressLine progress(opts.progress, end_s);
-    bool broke = false, diverged = false;
+    bool broke = false, diverged = false, interrupted = false;
 
     for (;;) {
         // Events found at the end of the last step (or inside it, where the stepper cut it short).
@@ -138,6 +138,10 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
             ++next_profile;
         }
         if (t >= end_s || (broke && scene.time.stop_at_break)) break;
+        if (opts.cancel && *opts.cancel) {
+            interrupted = true;
+            break;
+        }
 
         double stop = std::min(end_s, next_sample * sample_s);
         if (next_profile < profile_times.size()) stop = std::min(stop, profile_times[next_profile]);
@@ -153,7 +157,9 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
 
     // After a divergence snap keeps the last sampled state, the last one known to be finite.
     if (!diverged) take_snapshot(sys, t, snap);
-    if (diverged) {
+    if (interrupted) {
+        result.status = "interrupted";
+    } else if (diverged) {
         result.status = "diverged";
     } else if (broke) {
         result.status = "break";

@@ -3,6 +3,7 @@
 // watches for a break (P17 eps_max over the break strain) and for numerical divergence.
 #pragma once
 
+#include <csignal>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,7 @@
 namespace opendraw {
 
 struct RunResult {
-    std::string status;  // steady | transient | break | diverged | completed
+    std::string status;  // steady | transient | break | diverged | completed | interrupted
     double t_end_s = 0;
     double break_time_s = -1;
     std::string message;  // for diverged: time and node
@@ -25,6 +26,7 @@ struct RunResult {
 
 struct RunOptions {
     bool progress = false;  // a progress line on stderr (the caller decides whether it is a terminal)
+    const volatile std::sig_atomic_t* cancel = nullptr;  // set by a signal handler: stop, status "interrupted"
 };
 
 RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, const RunOptions& opts = {});

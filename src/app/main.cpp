@@ -1,0 +1,27 @@
+// opendraw: simulator of the open draw of a paper machine. See README.md.
+#include <cstdio>
+#include <exception>
+
+#include "app/cli.hpp"
+#include "app/run.hpp"
+#include "scene/loader.hpp"
+
+int main(int argc, char** argv) {
+    using namespace opendraw;
+    CliArgs args;
+    try {
+        args = parse_cli(argc, argv);
+    } catch (const CliError& e) {
+        std::fprintf(stderr, "opendraw: %s\n%s", e.what(), kUsage);
+        return 2;
+    }
+    try {
+        return args.command == "validate" ? validate_command(args) : run_command(args);
+    } catch (const SceneError& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "opendraw: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,111 @@
+#include "app/run.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "experiments/buckling.hpp"
+#include "observe/atomic_file.hpp"
+#include "observe/summary.hpp"
+#include "observe/writers.hpp"
+#include "scene/loader.hpp"
+#include "sim/simulation.hpp"
+
+namespace opendraw {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void on_sigint(int) { g_interrupted = 1; }
+
+void say(bool quiet, const std::string& line) {
+    if (!quiet) std::fprintf(stdout, "%s\n", line.c_str());
+}
+
+int run_buckling(const Scene& scene, const fs::path& dir, bool quiet) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const BucklingResult r = solve_buckling(scene);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_file_atomically(dir / "summary.json", buckling_summary_json(scene, r, wall));
+    if (!r.converged) {
+        std::fprintf(stderr, "%s: buckling solve did not reach a residual below %g N (reached %g N)\n",
+                     scene.source_file.c_str(), scene.buckling.residual_N, r.residual_N);
+        return 3;
+    }
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "buckling N=%d eps=%g: Fx = %.10g N, yR = %.7e m^2 (residual %.2g N)",
+                  scene.buckling.nodes, scene.buckling.compression, r.Fx_N, r.yR_m2, r.residual_N);
+    say(quiet, buf);
+    say(quiet, "wrote " + (dir / "summary.json").string());
+    return 0;
+}
+
+int run_open_draw(const Scene& scene, const fs::path& dir, bool quiet) {
+    TimeseriesWriter timeseries(dir);
+    ProfileWriter profiles(dir);
+    RunOptions opts;
+    opts.progress = !quiet && isatty(fileno(stderr));
+    opts.cancel = &g_interrupted;
+    std::signal(SIGINT, on_sigint);
+    const RunResult r = simulate(scene, {&timeseries, &profiles}, opts);
+    std::signal(SIGINT, SIG_DFL);
+    if (r.status == "interrupted") {
+        std::fprintf(stderr, "interrupted at t = %.6g s; the rows so far are in %s (no summary.json written)\n",
+                     r.t_end_s, (dir / "timeseries.csv.partial").c_str());
+        return 130;
+    }
+    timeseries.commit();
+    profiles.commit();
+    write_file_atomically(dir / "summary.json", open_draw_summary_json(scene, r));
+    if (r.status == "diverged") {
+        std::fprintf(stderr, "%s: %s (status diverged, outputs in %s)\n", scene.source_file.c_str(),
+                     r.message.c_str(), dir.c_str());
+        return 3;
+    }
+    char buf[300];
+    std::snprintf(buf, sizeof buf,
+                  "%s: status %s at t = %.6g s: eps_T = %.5f, eps_max = %.5f, phi1 = %.3f deg, %d nodes, %ld "
+                  "releases (%ld steps, %.1f s)",
+                  scene.name.c_str(), r.status.c_str(), r.t_end_s, r.final_state.eps_T, r.final_state.eps_max,
+                  r.final_state.phi1_deg, r.final_state.nodes, r.final_state.releases, r.steps, r.wall_s);
+    say(quiet, buf);
+    if (r.break_time_s >= 0) {
+        std::snprintf(buf, sizeof buf, "web break: eps_max crossed %.4g at t = %.6g s", scene.web.break_strain,
+                      r.break_time_s);
+        say(quiet, buf);
+    }
+    say(quiet, "wrote " + dir.string() + "/{summary.json,timeseries.csv" +
+                   (scene.outputs.profile_times_s.empty() ? "" : ",profile_*.csv") +
+                   "} (no movie: the renderer is not part of this build yet)");
+    return 0;
+}
+
+}  // namespace
+
+int validate_command(const CliArgs& args) {
+    const Scene scene = load_scene(args.scene_path, args.sets);
+    std::printf("%s: ok (scene '%s')\n", args.scene_path.c_str(), scene.name.c_str());
+    return 0;
+}
+
+int run_command(const CliArgs& args) {
+    // Everything about the input is checked before any folder is created or touched.
+    const Scene scene = load_scene(args.scene_path, args.sets);
+    const fs::path dir = args.out_dir ? fs::path(*args.out_dir) : fs::path("renders") / scene.name;
+    if (fs::exists(dir) && !fs::is_directory(dir)) {
+        std::fprintf(stderr, "%s: --out: exists and is not a directory\n", dir.c_str());
+        return 2;
+    }
+    fs::create_directories(dir);
+    if (fs::exists(dir / "summary.json"))
+        say(args.quiet, "note: " + dir.string() + " holds a previous run; its files are replaced as this run completes");
+    if (scene.experiment == Experiment::buckling) return run_buckling(scene, dir, args.quiet);
+    return run_open_draw(scene, dir, args.quiet);
+}
+
+}  // namespace opendraw

@@ -1,0 +1,779 @@
+// Scene loader. The handler tables in the read_* functions are the schema: each lists the valid
+// keys of one map, so unknown-key messages and the parsing can never disagree.
+#include "scene/loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <initializer_list>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <numeric>
+#include <optional>
+#include <set>
+#include <string_view>
+#include <utility>
+
+namespace opendraw {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// Far beyond any useful resolution; catches typos such as 1600000 before they exhaust memory.
+constexpr int kMaxNodes = 100000;
+constexpr int kMaxExtrapolations = 10;
+constexpr std::string_view kNameRule = "[A-Za-z0-9_.-]+, not '.' or '..'";
+
+constexpr std::pair<std::string_view, Experiment> kExperiments[] = {
+    {"open_draw", Experiment::open_draw}, {"buckling", Experiment::buckling}};
+constexpr std::pair<std::string_view, IntegratorKind> kIntegrators[] = {
+    {"richardson_euler", IntegratorKind::richardson_euler}};
+constexpr std::pair<std::string_view, RampShape> kShapes[] = {
+    {"step", RampShape::step}, {"linear", RampShape::linear}, {"exponential", RampShape::exponential}};
+constexpr std::pair<std::string_view, PerturbedQuantity> kQuantities[] = {
+    {"youngs_modulus", PerturbedQuantity::youngs_modulus},
+    {"grammage", PerturbedQuantity::grammage},
+    {"viscosity", PerturbedQuantity::viscosity},
+    {"adhesion_roll1", PerturbedQuantity::adhesion_roll1},
+    {"draw", PerturbedQuantity::draw},
+    {"machine_speed", PerturbedQuantity::machine_speed}};
+
+// Where a value came from. Defaulted values have no line; --set values print "--set".
+struct Where {
+    enum Kind { defaults, file, set_option } kind = defaults;
+    int line = 0;  // 1-based, for kind == file
+};
+
+// One value of the document with its full dotted key, e.g. "perturbations.0.factor".
+struct Field {
+    YAML::Node node;
+    std::string key;
+    Where where;
+};
+
+using Handler = std::function<void(const Field&)>;
+
+// One valid key of a map and what to do with its value.
+struct Key {
+    std::string_view name;
+    Handler read;
+};
+
+// 12 significant digits: a sum such as 0.65 + 0.675 prints as 1.325, not 1.3250000000000002.
+std::string format(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.12g", v);
+    return buffer;
+}
+
+std::string join(const std::vector<std::string_view>& words, std::string_view separator) {
+    std::string out;
+    for (std::string_view word : words) {
+        if (!out.empty()) out += separator;
+        out += word;
+    }
+    return out;
+}
+
+template <class E, std::size_t N>
+std::vector<std::string_view> names(const std::pair<std::string_view, E> (&options)[N]) {
+    std::vector<std::string_view> out;
+    for (const auto& option : options) out.push_back(option.first);
+    return out;
+}
+
+// The range a number must lie in, with its unit, in the words the messages use.
+struct Limits {
+    double lo = -kInf;
+    bool lo_closed = false;
+    double hi = kInf;
+    bool hi_closed = false;
+    bool inf_ok = false;  // +.inf accepted, e.g. perfect adhesion or an endless duration
+    std::string_view unit;
+
+    bool accepts(double v) const {
+        if (std::isnan(v)) return false;
+        if (std::isinf(v)) return inf_ok && v > 0;
+        return (lo_closed ? v >= lo : v > lo) && (hi_closed ? v <= hi : v < hi);
+    }
+    std::string range() const {
+        if (lo == -kInf && hi == kInf) return "";
+        if (hi == kInf) return (lo_closed ? ">= " : "> ") + format(lo);
+        return (lo_closed ? "[" : "(") + format(lo) + ", " + format(hi) + (hi_closed ? "]" : ")");
+    }
+    // "a finite number > 0", "a finite number in (0, 1]", "a number > 0 or .inf"
+    std::string requirement() const {
+        std::string r = inf_ok ? "a number" : "a finite number";
+        if (hi == kInf && lo != -kInf) r += " " + range();
+        if (hi != kInf) r += " in " + range();
+        if (inf_ok) r += " or .inf";
+        return r;
+    }
+    // "> 0 m/min", "(0, 1]", "> 0 s or .inf", "any finite value in deg"
+    std::string valid() const {
+        std::string v = range().empty() ? "any finite value" + std::string(unit.empty() ? "" : " in ")
+                                        : range() + (unit.empty() ? "" : " ");
+        v += unit;
+        if (inf_ok) v += " or .inf";
+        return v;
+    }
+};
+
+constexpr Limits above(double lo, std::string_view unit) { return {.lo = lo, .unit = unit}; }
+constexpr Limits at_least(double lo, std::string_view unit) { return {.lo = lo, .lo_closed = true, .unit = unit}; }
+constexpr Limits finite(std::string_view unit) { return {.unit = unit}; }
+constexpr Limits above_up_to(double lo, double hi) { return {.lo = lo, .hi = hi, .hi_closed = true, .unit = ""}; }
+constexpr Limits strictly_between(double lo, double hi) { return {.lo = lo, .hi = hi, .unit = ""}; }
+constexpr Limits or_inf(Limits limits) {
+    limits.inf_ok = true;
+    return limits;
+}
+
+constexpr Limits kDuration = or_inf(above(0, "s"));
+constexpr Limits kFactor = above(0, "(relative to nominal)");
+
+// Scalars in messages: "'abc'", "quoted string '1400'" (a string in YAML, not a number), "a map".
+std::string describe(const YAML::Node& node) {
+    switch (node.Type()) {
+        case YAML::NodeType::Map: return "a map";
+        case YAML::NodeType::Sequence: return "a sequence";
+        case YAML::NodeType::Scalar: {
+            std::string text = node.Scalar();
+            if (text.size() > 40) text = text.substr(0, 37) + "...";
+            return (node.Tag() == "!" ? "quoted string '" : "'") + text + "'";
+        }
+        default: return "an empty value";
+    }
+}
+
+// yaml-cpp tags plain scalars "?" and quoted ones "!"; only plain scalars are numbers or booleans.
+bool is_plain(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
+
+// A YAML 1.2 core-schema float (".inf", ".nan", "1.5e-3", ...), or nothing for any other text.
+std::optional<double> to_double(const YAML::Node& node) {
+    if (!is_plain(node)) return std::nullopt;
+    std::string_view s = node.Scalar();
+    double sign = 1.0;
+    if (!s.empty() && (s[0] == '+' || s[0] == '-')) {
+        sign = s[0] == '-' ? -1.0 : 1.0;
+        s.remove_prefix(1);
+    }
+    if (s == ".inf" || s == ".Inf" || s == ".INF") return sign * kInf;
+    if (s == ".nan" || s == ".NaN" || s == ".NAN") return kNaN;
+    // from_chars also reads "inf" and "nan", which YAML treats as strings.
+    if (s.empty() || !(std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '.')) return std::nullopt;
+    double v = 0.0;
+    const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (end != s.data() + s.size() || error == std::errc::invalid_argument) return std::nullopt;
+    if (error == std::errc::result_out_of_range) return kNaN;  // 1e999: reported as not finite
+    return sign * v;
+}
+
+std::optional<long long> to_integer(const YAML::Node& node) {
+    if (!is_plain(node)) return std::nullopt;
+    std::string_view s = node.Scalar();
+    if (s.size() > 1 && s[0] == '+' && std::isdigit(static_cast<unsigned char>(s[1]))) s.remove_prefix(1);
+    long long v = 0;
+    const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || error != std::errc{} || end != s.data() + s.size()) return std::nullopt;
+    return v;
+}
+
+std::optional<std::size_t> to_index(std::string_view s) {
+    std::size_t v = 0;
+    const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || error != std::errc{} || end != s.data() + s.size()) return std::nullopt;
+    return v;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    std::iota(row.begin(), row.end(), std::size_t{0});
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i + 1;
+        for (std::size_t j = 0; j < b.size(); ++j) {
+            const std::size_t above_left = row[j + 1];
+            row[j + 1] = std::min({row[j + 1] + 1, row[j] + 1, diagonal + (a[i] != b[j] ? 1 : 0)});
+            diagonal = above_left;
+        }
+    }
+    return row[b.size()];
+}
+
+// "did you mean 'x'?" for a near miss; otherwise every valid word, so the user still learns them.
+std::string did_you_mean(std::string_view word, const std::vector<std::string_view>& valid,
+                         std::string_view separator) {
+    std::string_view best;
+    std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+    for (std::string_view candidate : valid) {
+        const std::size_t d = edit_distance(word, candidate);
+        if (d < best_distance) {
+            best = candidate;
+            best_distance = d;
+        }
+    }
+    if (best_distance <= std::max<std::size_t>(2, word.size() / 3))
+        return "did you mean '" + std::string(best) + "'?";
+    return "valid: " + join(valid, separator);
+}
+
+std::string parent_of(const std::string& key) {
+    const std::size_t dot = key.rfind('.');
+    return dot == std::string::npos ? "" : key.substr(0, dot);
+}
+
+std::string child_of(const std::string& key, std::string_view name) {
+    return key.empty() ? std::string(name) : key + "." + std::string(name);
+}
+
+std::string ramp_needed(double ramp_s) {
+    return "must be > 0 for shape linear or exponential (got " + format(ramp_s) + " s); valid: > 0 s";
+}
+
+class Loader {
+public:
+    explicit Loader(std::string file) : file_(std::move(file)) {}
+    Scene load(const std::vector<std::string>& overrides);
+
+private:
+    [[noreturn]] void fail(const Where& where, const std::string& key, const std::string& text) const;
+    Where locate(const std::string& key, const YAML::Mark& mark) const;
+    Where where_of(const std::string& key) const;
+    YAML::Node parse_file() const;
+    void apply_override(YAML::Node root, const std::string& assignment);
+
+    void read_map(const Field& section, std::initializer_list<Key> keys);
+    void read_list(const Field& list, const std::string& expected, const std::string& valid, const Handler& read_item);
+    std::optional<double> try_number(const Field& f, const Limits& limits) const;
+    double number(const Field& f, const Limits& limits) const;
+    int integer(const Field& f, int lo, int hi, bool odd = false) const;
+    template <class E, std::size_t N>
+    E choice(const Field& f, const std::pair<std::string_view, E> (&options)[N]) const;
+
+    // Handlers that store a checked value; the target's initialiser is its default.
+    Handler store(double& target, Limits limits);
+    Handler store(bool& target);
+    Handler store(int& target, int lo, int hi, bool odd = false);
+    template <class E, std::size_t N>
+    Handler store(E& target, const std::pair<std::string_view, E> (&options)[N]);
+
+    void read_scene(const Field& root);
+    void read_geometry(const Field& section);
+    void read_machine(const Field& section);
+    void read_adhesion(const Field& section);
+    void read_web(const Field& section);
+    void read_forces(const Field& section);
+    void read_air_gust(const Field& section);
+    void read_numerics(const Field& section);
+    void read_time(const Field& section);
+    void read_outputs(const Field& section);
+    void read_buckling(const Field& section);
+    void read_perturbation(const Field& item);
+
+    void check_name() const;
+    void resolve_perturbation_values();
+    void check_relations();
+
+    // A perturbation `value:` becomes a factor only once the nominal draw / speed is final.
+    struct PendingValue {
+        std::size_t index;
+        double value;
+        Field field;
+    };
+
+    std::string file_;
+    std::set<std::string> overridden_;    // keys written by --set, including sections it created
+    std::map<std::string, Where> given_;  // every key and list entry present in the document
+    std::vector<PendingValue> pending_values_;
+    Scene scene_;
+};
+
+void Loader::fail(const Where& where, const std::string& key, const std::string& text) const {
+    std::string message = file_ + ":";
+    if (where.kind == Where::file) message += std::to_string(where.line) + ":";
+    if (where.kind == Where::set_option) message += "--set:";
+    message += key + ": " + text;
+    // Keys and values may hold line breaks; the message must stay one line.
+    std::replace_if(message.begin(), message.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+    throw SceneError(message);
+}
+
+Where Loader::locate(const std::string& key, const YAML::Mark& mark) const {
+    for (std::string k = key; !k.empty(); k = parent_of(k))
+        if (overridden_.contains(k)) return {Where::set_option};
+    if (mark.is_null()) return {};
+    return {Where::file, mark.line + 1};
+}
+
+Where Loader::where_of(const std::string& key) const {
+    const auto it = given_.find(key);
+    return it == given_.end() ? Where{} : it->second;
+}
+
+YAML::Node Loader::parse_file() const {
+    std::error_code ignored;
+    std::ifstream in(file_, std::ios::binary);
+    if (!in || std::filesystem::is_directory(file_, ignored)) throw SceneError(file_ + ": cannot read scene file");
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (in.bad()) throw SceneError(file_ + ": cannot read scene file");
+
+    std::vector<YAML::Node> documents;
+    try {
+        documents = YAML::LoadAll(text);
+    } catch (const YAML::Exception& e) {
+        if (e.mark.is_null()) throw SceneError(file_ + ": YAML syntax error: " + e.msg);
+        throw SceneError(file_ + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                         ": YAML syntax error: " + e.msg);
+    }
+    if (documents.size() > 1)
+        fail(locate("", documents[1].Mark()), "(document)", "a second YAML document; valid: one document per file");
+    // An empty file (or only comments) is an empty scene; overrides need a map to go into.
+    if (documents.empty() || documents.front().IsNull()) return YAML::Node(YAML::NodeType::Map);
+    return documents.front();
+}
+
+// Writes one "dotted.key=value" into the tree, so that it then passes every check a file value does.
+void Loader::apply_override(YAML::Node root, const std::string& assignment) {
+    const Where where{Where::set_option};
+    const std::size_t equals = assignment.find('=');
+    const std::string example = "a dotted key and a value, e.g. machine.speed_m_per_min=1600";
+    if (equals == std::string::npos) fail(where, assignment, "expected KEY=VALUE; valid: " + example);
+    const std::string key = assignment.substr(0, equals);
+
+    std::vector<std::string> segments(1);
+    for (char c : key) {
+        if (c == '.') segments.emplace_back();
+        else segments.back() += c;
+    }
+    if (std::any_of(segments.begin(), segments.end(), [](const std::string& s) { return s.empty(); }))
+        fail(where, key.empty() ? assignment : key, "empty key segment; valid: " + example);
+
+    YAML::Node value;
+    try {
+        value = YAML::Load(assignment.substr(equals + 1));
+    } catch (const YAML::Exception& e) {
+        fail(where, key,
+             "YAML syntax error in the value: " + e.msg + "; valid: a YAML value such as 1600, false or linear");
+    }
+
+    // Node handles rebind with reset(); `=` would overwrite the node they point at.
+    YAML::Node node = root;
+    std::string path;
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        const std::string parent = path.empty() ? "(document)" : path;
+        path = child_of(path, segments[i]);
+        YAML::Node child;
+        if (node.IsSequence()) {
+            const std::optional<std::size_t> index = to_index(segments[i]);
+            if (!index || *index >= node.size())
+                fail(where, path, "no such entry in " + parent + "; valid: " +
+                                      (node.size() == 0 ? "none, it is empty"
+                                                        : "indices 0.." + std::to_string(node.size() - 1)));
+            child.reset(node[*index]);
+        } else if (node.IsMap()) {
+            child.reset(node[segments[i]]);
+        } else {
+            fail(where, key, parent + " is a single value, not a section; valid: " + parent + "=VALUE");
+        }
+
+        if (i + 1 == segments.size()) {
+            child = value;
+            overridden_.insert(path);
+        } else if (!child.IsDefined() || child.IsNull()) {
+            // Missing sections are created, missing list entries are not: an index must exist.
+            if (to_index(segments[i + 1]))
+                fail(where, child_of(path, segments[i + 1]),
+                     "no such entry, " + path + " is empty; valid: indices of existing entries");
+            if (!child.IsDefined()) overridden_.insert(path);
+            child = YAML::Node(YAML::NodeType::Map);
+        }
+        node.reset(child);
+    }
+}
+
+void Loader::read_map(const Field& section, std::initializer_list<Key> keys) {
+    std::vector<std::string_view> valid;
+    for (const Key& k : keys) valid.push_back(k.name);
+    if (section.node.IsNull()) return;  // e.g. "machine:" with all its keys commented out
+    if (!section.node.IsMap())
+        fail(section.where, section.key.empty() ? "(document)" : section.key,
+             "must be a map (got " + describe(section.node) + "); valid: keys " + join(valid, ", "));
+
+    std::set<std::string> seen;
+    for (const auto& entry : section.node) {
+        const std::string name = entry.first.IsScalar() ? entry.first.Scalar() : "?";
+        const std::string key = child_of(section.key, name);
+        const Where where = locate(key, entry.first.Mark());
+        const auto handler = std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return k.name == name; });
+        if (handler == keys.end()) fail(where, key, "unknown key; " + did_you_mean(name, valid, ", "));
+        if (!seen.insert(name).second) fail(where, key, "duplicate key; valid: each key once per section");
+        given_[key] = where;
+        handler->read(Field{entry.second, key, where});
+    }
+}
+
+void Loader::read_list(const Field& list, const std::string& expected, const std::string& valid,
+                       const Handler& read_item) {
+    if (list.node.IsNull()) return;
+    if (!list.node.IsSequence())
+        fail(list.where, list.key, "must be " + expected + " (got " + describe(list.node) + "); valid: " + valid);
+    for (std::size_t i = 0; i < list.node.size(); ++i) {
+        const YAML::Node item = list.node[i];
+        const std::string key = child_of(list.key, std::to_string(i));
+        const Where where = locate(key, item.Mark());
+        given_[key] = where;
+        read_item(Field{item, key, where});
+    }
+}
+
+std::optional<double> Loader::try_number(const Field& f, const Limits& limits) const {
+    const std::optional<double> v = to_double(f.node);
+    if (!v || !limits.accepts(*v)) return std::nullopt;
+    return v;
+}
+
+double Loader::number(const Field& f, const Limits& limits) const {
+    const std::optional<double> v = try_number(f, limits);
+    if (!v)
+        fail(f.where, f.key,
+             "must be " + limits.requirement() + " (got " + describe(f.node) + "); valid: " + limits.valid());
+    return *v;
+}
+
+int Loader::integer(const Field& f, int lo, int hi, bool odd) const {
+    const std::optional<long long> v = to_integer(f.node);
+    if (!v || *v < lo || *v > hi || (odd && *v % 2 == 0)) {
+        const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        fail(f.where, f.key,
+             std::string("must be ") + (odd ? "an odd integer" : "an integer") + " in " + range + " (got " +
+                 describe(f.node) + "); valid: " + (odd ? "odd integers in " : "integers in ") + range);
+    }
+    return static_cast<int>(*v);
+}
+
+template <class E, std::size_t N>
+E Loader::choice(const Field& f, const std::pair<std::string_view, E> (&options)[N]) const {
+    const std::vector<std::string_view> valid = names(options);
+    if (!f.node.IsScalar())
+        fail(f.where, f.key, "must be a name (got " + describe(f.node) + "); valid: " + join(valid, " | "));
+    for (const auto& [name, value] : options)
+        if (name == f.node.Scalar()) return value;
+    fail(f.where, f.key, "unknown value '" + f.node.Scalar() + "'; " + did_you_mean(f.node.Scalar(), valid, " | "));
+}
+
+Handler Loader::store(double& target, Limits limits) {
+    return [this, &target, limits](const Field& f) { target = number(f, limits); };
+}
+
+Handler Loader::store(bool& target) {
+    return [this, &target](const Field& f) {
+        const std::string s = f.node.IsScalar() ? f.node.Scalar() : "";
+        // YAML 1.2 booleans only: "yes"/"on" are strings there, and a silent guess would hide a typo.
+        if (is_plain(f.node) && (s == "true" || s == "True" || s == "TRUE")) target = true;
+        else if (is_plain(f.node) && (s == "false" || s == "False" || s == "FALSE")) target = false;
+        else fail(f.where, f.key, "must be a boolean (got " + describe(f.node) + "); valid: true | false");
+    };
+}
+
+Handler Loader::store(int& target, int lo, int hi, bool odd) {
+    return [this, &target, lo, hi, odd](const Field& f) { target = integer(f, lo, hi, odd); };
+}
+
+template <class E, std::size_t N>
+Handler Loader::store(E& target, const std::pair<std::string_view, E> (&options)[N]) {
+    return [this, &target, &options](const Field& f) { target = choice(f, options); };
+}
+
+void Loader::read_scene(const Field& root) {
+    read_map(root, {
+        {"name",
+         [&](const Field& f) {
+             if (!f.node.IsScalar())
+                 fail(f.where, f.key,
+                      "must be a name (got " + describe(f.node) + "); valid: " + std::string(kNameRule));
+             scene_.name = f.node.Scalar();
+         }},
+        {"experiment", store(scene_.experiment, kExperiments)},
+        {"geometry", [&](const Field& f) { read_geometry(f); }},
+        {"machine", [&](const Field& f) { read_machine(f); }},
+        {"adhesion", [&](const Field& f) { read_adhesion(f); }},
+        {"web", [&](const Field& f) { read_web(f); }},
+        {"forces", [&](const Field& f) { read_forces(f); }},
+        {"numerics", [&](const Field& f) { read_numerics(f); }},
+        {"time", [&](const Field& f) { read_time(f); }},
+        {"outputs", [&](const Field& f) { read_outputs(f); }},
+        {"buckling", [&](const Field& f) { read_buckling(f); }},
+        {"perturbations",
+         [&](const Field& f) {
+             read_list(f, "a sequence of perturbations",
+                       "a sequence of maps with keys quantity, duration_s, factor, ...",
+                       [&](const Field& item) { read_perturbation(item); });
+         }},
+    });
+}
+
+void Loader::read_geometry(const Field& section) {
+    Geometry& g = scene_.geometry;
+    read_map(section, {
+        {"center_distance_m", store(g.center_distance_m, above(0, "m"))},
+        {"roll1_radius_m", store(g.roll1_radius_m, above(0, "m"))},
+        {"roll2_radius_m", store(g.roll2_radius_m, above(0, "m"))},
+        {"machine_angle_deg",
+         [&](const Field& f) { g.machine_angle_rad = number(f, finite("deg")) * std::numbers::pi / 180.0; }},
+    });
+}
+
+void Loader::read_machine(const Field& section) {
+    Machine& m = scene_.machine;
+    read_map(section, {
+        {"speed_m_per_min", [&](const Field& f) { m.speed_m_per_s = number(f, above(0, "m/min")) / 60.0; }},
+        {"draw", store(m.draw, above(-1, ""))},
+    });
+}
+
+void Loader::read_adhesion(const Field& section) {
+    Adhesion& a = scene_.adhesion;
+    // J/m^2 and N/m are the same unit: no conversion.
+    read_map(section, {
+        {"roll1_J_per_m2", store(a.roll1_N_per_m, or_inf(above(0, "J/m^2")))},
+        {"roll2_J_per_m2", store(a.roll2_N_per_m, or_inf(above(0, "J/m^2")))},
+    });
+}
+
+void Loader::read_web(const Field& section) {
+    WebMaterial& w = scene_.web;
+    read_map(section, {
+        {"density_kg_per_m3", store(w.density_kg_per_m3, above(0, "kg/m^3"))},
+        {"thickness_m", store(w.thickness_m, above(0, "m"))},
+        {"width_m", store(w.width_m, above(0, "m"))},
+        {"youngs_modulus_Pa", store(w.youngs_modulus_Pa, above(0, "Pa"))},
+        {"viscosity_m2_per_s", store(w.viscosity_m2_per_s, above(0, "m^2/s"))},
+        {"break_strain", store(w.break_strain, above(0, ""))},
+    });
+}
+
+void Loader::read_forces(const Field& section) {
+    Forces& f = scene_.forces;
+    read_map(section, {
+        {"bending", store(f.bending)},
+        {"viscous_bending", store(f.viscous_bending)},
+        {"gravity", store(f.gravity)},
+        {"air_friction", store(f.air_friction)},
+        {"contact", store(f.contact)},
+        {"gravity_m_per_s2", store(f.gravity_m_per_s2, at_least(0, "m/s^2"))},
+        {"air_viscosity_Pa_s", store(f.air_viscosity_Pa_s, at_least(0, "Pa s"))},
+        {"contact_radius_factor", store(f.contact_radius_factor, above_up_to(0, 1))},
+        {"air_gust", [&](const Field& gust) { read_air_gust(gust); }},
+    });
+}
+
+void Loader::read_air_gust(const Field& section) {
+    AirGust& g = scene_.forces.air_gust;
+    read_map(section, {
+        {"speed_m_per_s", store(g.speed_m_per_s, at_least(0, "m/s"))},
+        {"direction_deg", store(g.direction_deg, finite("deg"))},
+        {"frequency_Hz", store(g.frequency_Hz, at_least(0, "Hz"))},
+        {"drag_coefficient", store(g.drag_coefficient, at_least(0, ""))},
+        {"air_density_kg_per_m3", store(g.air_density_kg_per_m3, above(0, "kg/m^3"))},
+        {"shape", store(g.shape, kShapes)},
+        {"start_s", store(g.start_s, at_least(0, "s"))},
+        {"duration_s", store(g.duration_s, kDuration)},
+        {"ramp_s", store(g.ramp_s, at_least(0, "s"))},
+    });
+}
+
+void Loader::read_numerics(const Field& section) {
+    Numerics& n = scene_.numerics;
+    read_map(section, {
+        {"nodes", store(n.nodes, 3, kMaxNodes)},
+        {"integrator", store(n.integrator, kIntegrators)},
+        {"macro_step_s",
+         [&](const Field& f) {
+             const Limits limits = above(0, "s");
+             if (f.node.IsScalar() && f.node.Scalar() == "auto") {
+                 n.macro_step_s = 0.0;  // 0 asks the integrator to derive the step from the stability bound
+             } else if (const std::optional<double> v = try_number(f, limits)) {
+                 n.macro_step_s = *v;
+             } else {
+                 fail(f.where, f.key, "must be auto or " + limits.requirement() + " (got " + describe(f.node) +
+                                          "); valid: auto or " + limits.valid());
+             }
+         }},
+        {"step_safety", store(n.step_safety, above_up_to(0, 1))},
+        {"extrapolations", store(n.extrapolations, 0, kMaxExtrapolations)},
+    });
+}
+
+void Loader::read_time(const Field& section) {
+    TimeControl& t = scene_.time;
+    read_map(section, {
+        {"end_s", store(t.end_s, above(0, "s"))},
+        {"sample_interval_s", store(t.sample_interval_s, above(0, "s"))},
+        {"stop_at_break", store(t.stop_at_break)},
+    });
+}
+
+void Loader::read_outputs(const Field& section) {
+    read_map(section, {
+        {"profiles_at_s",
+         [&](const Field& list) {
+             read_list(list, "a sequence of times", "a sequence of times in [0, time.end_s] s, e.g. [0.1, 0.5]",
+                       [&](const Field& item) {
+                           scene_.outputs.profile_times_s.push_back(number(item, at_least(0, "s")));
+                       });
+         }},
+    });
+}
+
+void Loader::read_buckling(const Field& section) {
+    Buckling& b = scene_.buckling;
+    read_map(section, {
+        {"compression", store(b.compression, strictly_between(0, 1))},
+        {"nodes", store(b.nodes, 3, kMaxNodes, /*odd=*/true)},  // odd: the buckle is read at a centre node
+        {"length_m", store(b.length_m, above(0, "m"))},
+        {"residual_N", store(b.residual_N, above(0, "N"))},
+    });
+}
+
+void Loader::read_perturbation(const Field& item) {
+    Perturbation p;
+    std::optional<Field> value;  // its range depends on the quantity, which may come later in the map
+    read_map(item, {
+        {"quantity", store(p.quantity, kQuantities)},
+        {"shape", store(p.shape, kShapes)},
+        {"start_s", store(p.start_s, at_least(0, "s"))},
+        {"duration_s", store(p.duration_s, kDuration)},
+        {"ramp_s", store(p.ramp_s, at_least(0, "s"))},
+        {"factor", store(p.factor, kFactor)},
+        {"value", [&](const Field& f) { value = f; }},
+    });
+    const auto has = [&](std::string_view name) { return given_.contains(child_of(item.key, name)); };
+
+    // The defaults of quantity (E) and duration (0) are placeholders, not a meaningful perturbation.
+    if (!has("quantity"))
+        fail(item.where, child_of(item.key, "quantity"), "missing; valid: " + join(names(kQuantities), " | "));
+    if (!has("duration_s")) fail(item.where, child_of(item.key, "duration_s"), "missing; valid: " + kDuration.valid());
+    if (has("factor") == has("value"))
+        fail(item.where, item.key,
+             std::string(has("value") ? "has both factor and value" : "needs a factor or a value") +
+                 "; valid: exactly one of factor (> 0, relative to nominal) or value (draw and machine_speed only)");
+    if (p.shape != RampShape::step && p.ramp_s <= 0.0)
+        fail(has("ramp_s") ? where_of(child_of(item.key, "ramp_s")) : item.where, child_of(item.key, "ramp_s"),
+             ramp_needed(p.ramp_s));
+
+    if (value) {
+        double v = 0.0;
+        if (p.quantity == PerturbedQuantity::draw) v = number(*value, above(-1, "(absolute draw)"));
+        else if (p.quantity == PerturbedQuantity::machine_speed) v = number(*value, above(0, "m/min"));
+        else fail(value->where, value->key,
+                  "value is only for draw and machine_speed; valid: factor > 0 (relative to nominal)");
+        pending_values_.push_back({scene_.perturbations.size(), v, *value});
+    }
+    scene_.perturbations.push_back(p);
+}
+
+void Loader::check_name() const {
+    const std::string& name = scene_.name;
+    const bool ok = !name.empty() && name != "." && name != ".." && std::all_of(name.begin(), name.end(), [](char c) {
+        return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
+               c == '-';
+    });
+    if (ok) return;
+    const bool from_file_name = !given_.contains("name");
+    fail(where_of("name"), "name",
+         "'" + name + "' is not a valid output folder name" +
+             (from_file_name ? " (taken from the file name; set name: in the scene)" : "") +
+             "; valid: " + std::string(kNameRule));
+}
+
+void Loader::resolve_perturbation_values() {
+    for (const PendingValue& pending : pending_values_) {
+        Perturbation& p = scene_.perturbations[pending.index];
+        if (p.quantity == PerturbedQuantity::machine_speed) {
+            p.factor = pending.value / 60.0 / scene_.machine.speed_m_per_s;
+            continue;
+        }
+        if (scene_.machine.draw == 0.0)
+            fail(pending.field.where, pending.field.key,
+                 "an absolute draw cannot be a factor of the nominal machine.draw = 0; valid: factor > 0, or a "
+                 "nonzero machine.draw");
+        p.factor = pending.value / scene_.machine.draw;
+    }
+}
+
+// Checks between keys, once every value (file, --set or default) is final.
+void Loader::check_relations() {
+    const Geometry& g = scene_.geometry;
+    const double radii = g.roll1_radius_m + g.roll2_radius_m;
+    if (!(g.center_distance_m > radii))
+        fail(where_of("geometry.center_distance_m"), "geometry.center_distance_m",
+             "L must exceed r1 + r2 = " + format(radii) + " m (got " + format(g.center_distance_m) +
+                 " m); valid: > " + format(radii) + " m");
+
+    const TimeControl& t = scene_.time;
+    if (t.sample_interval_s > t.end_s)
+        fail(where_of("time.sample_interval_s"), "time.sample_interval_s",
+             "must not exceed time.end_s = " + format(t.end_s) + " s (got " + format(t.sample_interval_s) +
+                 " s); valid: (0, " + format(t.end_s) + "] s");
+
+    std::vector<double>& profiles = scene_.outputs.profile_times_s;
+    for (std::size_t i = 0; i < profiles.size(); ++i) {
+        const std::string key = "outputs.profiles_at_s." + std::to_string(i);
+        if (profiles[i] > t.end_s)
+            fail(where_of(key), key,
+                 "must not exceed time.end_s = " + format(t.end_s) + " s (got " + format(profiles[i]) +
+                     " s); valid: [0, " + format(t.end_s) + "] s");
+    }
+    // Consumers step through the times in order; the order in the file carries no meaning.
+    std::sort(profiles.begin(), profiles.end());
+    profiles.erase(std::unique(profiles.begin(), profiles.end()), profiles.end());
+
+    const AirGust& gust = scene_.forces.air_gust;
+    if (gust.shape != RampShape::step && gust.ramp_s <= 0.0)
+        fail(where_of("forces.air_gust.ramp_s"), "forces.air_gust.ramp_s", ramp_needed(gust.ramp_s));
+
+    // A draw factor must keep the full-strength draw above -1 (v1 > 0); values were checked directly.
+    const double draw = scene_.machine.draw;
+    for (std::size_t i = 0; i < scene_.perturbations.size(); ++i) {
+        const Perturbation& p = scene_.perturbations[i];
+        const std::string key = "perturbations." + std::to_string(i) + ".factor";
+        if (p.quantity == PerturbedQuantity::draw && given_.contains(key) && !(p.factor * draw > -1.0))
+            fail(where_of(key), key,
+                 "gives a draw of " + format(p.factor * draw) + " with machine.draw = " + format(draw) +
+                     "; valid: (0, " + format(-1.0 / draw) + ")");
+    }
+}
+
+Scene Loader::load(const std::vector<std::string>& overrides) {
+    YAML::Node root = parse_file();
+    // A document that is not a map is reported by read_scene; overrides need a map to go into.
+    if (root.IsMap())
+        for (const std::string& assignment : overrides) apply_override(root, assignment);
+
+    scene_.source_file = file_;
+    scene_.name = std::filesystem::path(file_).stem().string();
+    read_scene(Field{root, "", locate("", root.Mark())});
+    check_name();
+    resolve_perturbation_values();
+    check_relations();
+    return std::move(scene_);
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& set_overrides) {
+    return Loader(path).load(set_overrides);
+}
+
+}  // namespace opendraw
