@@ -1,0 +1,18 @@
+# Fig 8-10 of the paper: the steady open draw at 1400 m/min with a 3% draw and nu = 30 m^2/s.
+# Everything not given here takes the paper's Sec 3 values (see README, "Parameters").
+name: steady_state
+machine:
+  speed_m_per_min: 1400
+  draw: 0.03
+web:
+  viscosity_m2_per_s: 30
+numerics:
+  nodes: 40
+  integrator: richardson_euler
+  extrapolations: 2
+  macro_step_s: auto
+time:
+  end_s: 1.0
+  sample_interval_s: 1.0e-4
+outputs:
+  profiles_at_s: [0.5, 1.0]
