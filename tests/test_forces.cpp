@@ -17,11 +17,11 @@ namespace {
 // A small chain with its own buffers, bent and stretched a little, as in the draw.
 struct Chain {
     int n;
-    std::vector<double> x, y, vx, vy, fx, fy, dx, dy, len;
+    std::vector<double> x, y, vx, vy, fx, fy, dx, dy, len, moment;
     std::vector<double> lambda, damping, kappa_num, cvb, mass;
     double a0 = 0.01;
 
-    explicit Chain(int n_, unsigned seed = 1) : n(n_), x(n), y(n), vx(n), vy(n), fx(n), fy(n), dx(n), dy(n), len(n),
+    explicit Chain(int n_, unsigned seed = 1) : n(n_), x(n), y(n), vx(n), vy(n), fx(n), fy(n), dx(n), dy(n), len(n), moment(n),
                                                  lambda(n), damping(n), kappa_num(n), cvb(n), mass(n) {
         std::mt19937 rng(seed);
         std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -43,7 +43,7 @@ struct Chain {
         }
     }
     WebFrame frame() {
-        return WebFrame{n, x.data(), y.data(), vx.data(), vy.data(), dx.data(), dy.data(), len.data(), fx.data(), fy.data()};
+        return WebFrame{n, x.data(), y.data(), vx.data(), vy.data(), dx.data(), dy.data(), len.data(), fx.data(), fy.data(), moment.data()};
     }
     void clear() {
         std::fill(fx.begin(), fx.end(), 0.0);

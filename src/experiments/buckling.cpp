@@ -18,7 +18,7 @@ namespace {
 class BeamForces {
 public:
     BeamForces(const Scene& s, const std::vector<double>& gx, const std::vector<double>& gy, double a0)
-        : n_(static_cast<int>(gx.size())), a0_(a0), x_(gx), y_(gy), zero_(n_, 0.0), fx_(n_), fy_(n_), dx_(n_),
+        : n_(static_cast<int>(gx.size())), a0_(a0), x_(gx), y_(gy), zero_(n_, 0.0), moment_(n_), fx_(n_), fy_(n_), dx_(n_),
           dy_(n_), len_(n_), guess_dx_(n_), guess_dy_(n_),
           lambda_(n_, s.web.youngs_modulus_Pa * s.web.width_m * s.web.thickness_m / a0), damping_(n_, 0.0),
           kappa_num_(n_, s.web.youngs_modulus_Pa * std::pow(s.web.thickness_m, 3) * s.web.width_m / 6.0),
@@ -39,7 +39,7 @@ public:
         std::fill(fx_.begin(), fx_.end(), 0.0);
         std::fill(fy_.begin(), fy_.end(), 0.0);
         const WebFrame f{n_,         x_.data(),  y_.data(),   zero_.data(), zero_.data(),
-                         dx_.data(), dy_.data(), len_.data(), fx_.data(),   fy_.data()};
+                         dx_.data(), dy_.data(), len_.data(), fx_.data(),   fy_.data(), moment_.data()};
         add_kelvin_voigt(f, lambda_.data(), damping_.data(), a0_);
         if (bending_) add_bending(f, kappa_num_.data(), nullptr, true, false);
         ++evaluations;
@@ -60,7 +60,7 @@ public:
 private:
     int n_;
     double a0_;
-    std::vector<double> x_, y_, zero_, fx_, fy_, dx_, dy_, len_, guess_dx_, guess_dy_, lambda_, damping_, kappa_num_;
+    std::vector<double> x_, y_, zero_, moment_, fx_, fy_, dx_, dy_, len_, guess_dx_, guess_dy_, lambda_, damping_, kappa_num_;
     bool bending_;
 };
 

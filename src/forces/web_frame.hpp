@@ -16,6 +16,7 @@ struct WebFrame {
     double* bond_len = nullptr;
     double* fx = nullptr;
     double* fy = nullptr;
+    double* moment = nullptr;   // per node, work space of the bending term
 };
 
 }  // namespace opendraw

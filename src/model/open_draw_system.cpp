@@ -20,7 +20,7 @@ void OpenDrawSystem::rebuild() {
     auto fit = [](std::vector<double>& v, int size) {
         if (static_cast<int>(v.size()) < size) v.resize(size + size / 2 + 8);  // headroom: fewer regrowths
     };
-    for (auto* v : {&mass_, &inv_mass_, &kappa_num_, &viscous_bend_, &x_, &y_, &vx_, &vy_, &fx_, &fy_})
+    for (auto* v : {&mass_, &inv_mass_, &kappa_num_, &viscous_bend_, &x_, &y_, &vx_, &vy_, &fx_, &fy_, &moment_})
         fit(*v, n);
     for (auto* v : {&bond_stiffness_, &bond_damping_, &bond_dx_, &bond_dy_, &bond_len_}) fit(*v, n);
 
@@ -43,7 +43,7 @@ void OpenDrawSystem::rebuild() {
         viscous_bend_[c] = nu_c * state_.node_density[c] * T3W / (12.0 * m.a0);  // Eq. (9)
     }
     frame_ = WebFrame{n, x_.data(), y_.data(), vx_.data(), vy_.data(), bond_dx_.data(), bond_dy_.data(),
-                      bond_len_.data(), fx_.data(), fy_.data()};
+                      bond_len_.data(), fx_.data(), fy_.data(), moment_.data()};
 }
 
 void OpenDrawSystem::unpack(double t, const Eigen::VectorXd& y) {
@@ -136,16 +136,20 @@ void OpenDrawSystem::probe_events(double t, const Eigen::VectorXd& y) {
             break;
         }
     }
-    // Observables and sanity: largest strain, and a finite state (a NaN compares false above).
+    p.eps_T = n >= 2 ? bond_len_[n - 2] / m.a0 - 1.0 : 0.0;
+}
+
+void OpenDrawSystem::update_health() {
+    Probe& p = probe_;
+    const int n = n_;
     double eps_max = -1e300;
     int arg = 0;
     for (int j = 0; j + 1 < n; ++j) {
-        const double eps = bond_len_[j] / m.a0 - 1.0;
+        const double eps = bond_len_[j] / model_.a0 - 1.0;
         if (eps > eps_max) eps_max = eps, arg = j;
     }
     p.eps_max = eps_max;
     p.eps_max_bond = arg;
-    p.eps_T = n >= 2 ? bond_len_[n - 2] / m.a0 - 1.0 : 0.0;
     p.finite = true;
     p.first_nonfinite_node = -1;
     for (int i = 0; i < n; ++i) {
@@ -155,6 +159,7 @@ void OpenDrawSystem::probe_events(double t, const Eigen::VectorXd& y) {
             break;
         }
     }
+    // A NaN state must not look like an event.
     if (!p.finite) p.attach_node = -1, p.roll1_normal_force_N = 0.0, p.roll2_normal_force_N = 0.0;
 }
 

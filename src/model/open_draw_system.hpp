@@ -41,6 +41,9 @@ public:
     // Returns true if the topology changed; the caller re-evaluates the derivative.
     bool apply_events(double t);
 
+    // Largest strain and finiteness of the last evaluated state: for the run loop once per macro
+    // step, not for every substep (probe().eps_max and .finite are stale until called).
+    void update_health();
     const Probe& probe() const { return probe_; }
     // Positions/velocities of all nodes of the last evaluated state, and its bond geometry.
     const WebFrame& frame() const { return frame_; }
@@ -57,7 +60,7 @@ private:
     // Coefficients of the current topology.
     std::vector<double> mass_, inv_mass_, bond_stiffness_, bond_damping_, kappa_num_, viscous_bend_;
     // Work buffers of one evaluation.
-    std::vector<double> x_, y_, vx_, vy_, fx_, fy_, bond_dx_, bond_dy_, bond_len_;
+    std::vector<double> x_, y_, vx_, vy_, fx_, fy_, bond_dx_, bond_dy_, bond_len_, moment_;
     WebFrame frame_;
     Probe probe_;
 };

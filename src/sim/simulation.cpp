@@ -101,6 +101,7 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
             if (state.releases != releases_before)
                 for (Observer* o : observers) o->on_release(t, state.phi1_rad);
         }
+        sys.update_health();
         const Probe& probe = sys.probe();
         if (!probe.finite || probe.eps_max > kSanityStrain || state.nodes() > kMaxNodes || state.nodes() < 3) {
             char buf[256];
