@@ -11,6 +11,13 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(GTest REQUIRED)
+find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+# OSMesa exports every gl* entry point; never link libGL next to it (toolchain.md).
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 
 add_compile_options(-Wall -Wextra)
 
@@ -19,7 +26,8 @@ file(GLOB_RECURSE OPENDRAW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.c
 list(FILTER OPENDRAW_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
 add_library(opendraw_core STATIC ${OPENDRAW_SOURCES})
 target_include_directories(opendraw_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(opendraw_core PUBLIC Eigen3::Eigen yaml-cpp)
+target_link_libraries(opendraw_core PUBLIC Eigen3::Eigen yaml-cpp PNG::PNG PkgConfig::OSMESA PkgConfig::LIBAV
+                      PkgConfig::FREETYPE Threads::Threads)
 
 add_executable(opendraw src/app/main.cpp)
 target_link_libraries(opendraw PRIVATE opendraw_core)

@@ -3,7 +3,8 @@
 # Used by the README's commands and by .ci/run, so a fresh Debian 12 machine needs nothing else.
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libyaml-cpp-dev
-          libgtest-dev libgmock-dev)
+          libgtest-dev libgmock-dev libpng-dev libosmesa6-dev libglm-dev libavcodec-dev
+          libavformat-dev libavutil-dev libswscale-dev libfreetype-dev fonts-dejavu-core ffmpeg)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

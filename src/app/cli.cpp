@@ -4,14 +4,15 @@ namespace opendraw {
 
 const char* const kUsage =
     "usage: opendraw run SCENE.yaml [--out DIR] [--set KEY=VALUE ...] [--no-render] [--quiet]\n"
-    "       opendraw validate SCENE.yaml [--set KEY=VALUE ...]\n";
+    "       opendraw validate SCENE.yaml [--set KEY=VALUE ...]\n"
+    "       opendraw diff A.png B.png [--tolerance T] [--out DIFF.png]\n";
 
 CliArgs parse_cli(int argc, const char* const* argv) {
     CliArgs a;
     if (argc < 2) throw CliError("missing command");
     a.command = argv[1];
     if (a.command != "run" && a.command != "validate")
-        throw CliError("unknown command '" + a.command + "'; valid: run, validate");
+        throw CliError("unknown command '" + a.command + "'; valid: run, validate, diff");
     for (int i = 2; i < argc; ++i) {
         const std::string arg = argv[i];
         auto value = [&](const std::string& flag) -> std::string {

@@ -1,13 +1,16 @@
 // opendraw: simulator of the open draw of a paper machine. See README.md.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "app/cli.hpp"
+#include "app/diff.hpp"
 #include "app/run.hpp"
 #include "scene/loader.hpp"
 
 int main(int argc, char** argv) {
     using namespace opendraw;
+    if (argc >= 2 && std::string(argv[1]) == "diff") return diff_command(argc - 2, argv + 2);
     CliArgs args;
     try {
         args = parse_cli(argc, argv);
