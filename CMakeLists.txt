@@ -24,7 +24,15 @@ add_compile_options(-Wall -Wextra)
 # Everything but main() goes into one library that the tool, the tests and the benchmarks share.
 file(GLOB_RECURSE OPENDRAW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER OPENDRAW_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
-add_library(opendraw_core STATIC ${OPENDRAW_SOURCES})
+# Shaders are compiled into the binary from shaders/*.vert|frag.
+file(GLOB OPENDRAW_SHADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.vert ${CMAKE_SOURCE_DIR}/shaders/*.frag)
+set(OPENDRAW_SHADER_CPP ${CMAKE_BINARY_DIR}/generated/shader_sources.cpp)
+add_custom_command(OUTPUT ${OPENDRAW_SHADER_CPP}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${CMAKE_SOURCE_DIR}/shaders -DOUT=${OPENDRAW_SHADER_CPP}
+          -P ${CMAKE_SOURCE_DIR}/shaders/embed.cmake
+  DEPENDS ${OPENDRAW_SHADERS} ${CMAKE_SOURCE_DIR}/shaders/embed.cmake
+  COMMENT "Embedding shaders")
+add_library(opendraw_core STATIC ${OPENDRAW_SOURCES} ${OPENDRAW_SHADER_CPP})
 target_include_directories(opendraw_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(opendraw_core PUBLIC Eigen3::Eigen yaml-cpp PNG::PNG PkgConfig::OSMESA PkgConfig::LIBAV
                       PkgConfig::FREETYPE Threads::Threads)

@@ -16,3 +16,13 @@ time:
   sample_interval_s: 1.0e-4
 outputs:
   profiles_at_s: [0.5, 1.0]
+  movie:
+    fps: 30
+    sim_seconds_per_video_second: 0.005   # 1 ms of the draw per 6 frames: ~3 release cycles per second of video
+    start_s: 0.9
+    width: 1280
+    height: 720
+  snapshots: [1.0]
+render:
+  view: side
+  colormap: viridis

@@ -6,7 +6,10 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <vector>
 
+#include "app/image_outputs.hpp"
 #include "experiments/buckling.hpp"
 #include "observe/atomic_file.hpp"
 #include "observe/summary.hpp"
@@ -45,19 +48,31 @@ int run_buckling(const Scene& scene, const fs::path& dir, bool quiet) {
     return 0;
 }
 
-int run_open_draw(const Scene& scene, const fs::path& dir, bool quiet) {
+int run_open_draw(const Scene& scene, const fs::path& dir, bool quiet, bool render) {
     TimeseriesWriter timeseries(dir);
     ProfileWriter profiles(dir);
     RunOptions opts;
     opts.progress = !quiet && isatty(fileno(stderr));
     opts.cancel = &g_interrupted;
+    opts.images = render && scene.outputs.any_image();
+    // No picture asked for (or --no-render): no GL context, no renderer, no encoder.
+    std::unique_ptr<ImageOutputs> images;
+    if (opts.images) images = std::make_unique<ImageOutputs>(scene, dir);
+    std::vector<Observer*> observers = {&timeseries, &profiles};
+    if (images) observers.push_back(images.get());
     std::signal(SIGINT, on_sigint);
-    const RunResult r = simulate(scene, {&timeseries, &profiles}, opts);
+    const RunResult r = simulate(scene, observers, opts);
     std::signal(SIGINT, SIG_DFL);
     if (r.status == "interrupted") {
-        std::fprintf(stderr, "interrupted at t = %.6g s; the rows so far are in %s (no summary.json written)\n",
-                     r.t_end_s, (dir / "timeseries.csv.partial").c_str());
+        if (images) images->abandon();
+        std::fprintf(stderr, "interrupted at t = %.6g s; the rows so far are in %s (no summary.json written)%s\n",
+                     r.t_end_s, (dir / "timeseries.csv.partial").c_str(),
+                     fs::exists(dir / "movie.incomplete.mp4") ? "; frames so far in movie.incomplete.mp4" : "");
         return 130;
+    }
+    if (images) {
+        if (r.status == "diverged") images->abandon();
+        else images->commit();
     }
     timeseries.commit();
     profiles.commit();
@@ -79,9 +94,14 @@ int run_open_draw(const Scene& scene, const fs::path& dir, bool quiet) {
                       r.break_time_s);
         say(quiet, buf);
     }
-    say(quiet, "wrote " + dir.string() + "/{summary.json,timeseries.csv" +
-                   (scene.outputs.profile_times_s.empty() ? "" : ",profile_*.csv") +
-                   "} (no movie: the renderer is not part of this build yet)");
+    std::string files = "summary.json,timeseries.csv";
+    if (!scene.outputs.profile_times_s.empty()) files += ",profile_*.csv";
+    if (opts.images && !scene.outputs.snapshot_times_s.empty()) files += ",snapshot_*.png";
+    if (opts.images && scene.outputs.movie.enabled && scene.outputs.movie.format != MovieFormat::png) files += ",movie.mp4";
+    if (opts.images && scene.outputs.movie.enabled && scene.outputs.movie.format != MovieFormat::mp4) files += ",frames/";
+    say(quiet, "wrote " + dir.string() + "/{" + files + "}");
+    if (opts.images && scene.outputs.movie.enabled && scene.outputs.movie.format != MovieFormat::png)
+        say(quiet, "movie: " + (dir / "movie.mp4").string());
     return 0;
 }
 
@@ -105,7 +125,7 @@ int run_command(const CliArgs& args) {
     if (fs::exists(dir / "summary.json"))
         say(args.quiet, "note: " + dir.string() + " holds a previous run; its files are replaced as this run completes");
     if (scene.experiment == Experiment::buckling) return run_buckling(scene, dir, args.quiet);
-    return run_open_draw(scene, dir, args.quiet);
+    return run_open_draw(scene, dir, args.quiet, !args.no_render);
 }
 
 }  // namespace opendraw

@@ -34,6 +34,8 @@ struct WebState {
     long roll2_releases = 0;
     double phi1_rad = 0.0;              // polar angle of node 0 at the last release (P5)
     double last_release_t = -1.0;
+    double roll1_angle_rad = 0.0;       // rotation of the roll surfaces since t = 0 (for pictures)
+    double roll2_angle_rad = 0.0;
 
     int nodes() const { return static_cast<int>(node_density.size()); }
     PackedLayout layout() const { return PackedLayout{nodes() - 2}; }

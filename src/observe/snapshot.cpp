@@ -52,6 +52,8 @@ void take_snapshot(const OpenDrawSystem& sys, double t, Snapshot& s) {
     s.takeoff_deg = std::atan2(ux * rx + uy * ry, ux * tx + uy * ty) * deg;
     s.releases = st.releases;
     s.attachments = st.attachments;
+    s.roll1_angle_rad = st.roll1_angle_rad;
+    s.roll2_angle_rad = st.roll2_angle_rad;
 }
 
 }  // namespace opendraw

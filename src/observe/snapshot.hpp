@@ -21,6 +21,7 @@ struct Snapshot {
     double phi1_deg = 0, takeoff_deg = 0, web_length_m = 0;
     double node0_polar_deg = 0;
     long releases = 0, attachments = 0;
+    double roll1_angle_rad = 0, roll2_angle_rad = 0;  // roll rotation since t = 0 (roll 1 clockwise: negative)
 };
 
 // Requires that sys.derivative() was last called on the state at time t.

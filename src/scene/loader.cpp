@@ -40,6 +40,16 @@ constexpr std::pair<std::string_view, IntegratorKind> kIntegrators[] = {
     {"richardson_euler", IntegratorKind::richardson_euler}};
 constexpr std::pair<std::string_view, RampShape> kShapes[] = {
     {"step", RampShape::step}, {"linear", RampShape::linear}, {"exponential", RampShape::exponential}};
+constexpr std::pair<std::string_view, MovieFormat> kMovieFormats[] = {
+    {"mp4", MovieFormat::mp4}, {"png", MovieFormat::png}, {"both", MovieFormat::both}};
+constexpr std::pair<std::string_view, RenderView> kViews[] = {{"side", RenderView::side}, {"3d", RenderView::perspective}};
+constexpr std::pair<std::string_view, std::string_view> kColormaps[] = {
+    {"viridis", "viridis"}, {"magma", "magma"}, {"inferno", "inferno"}, {"plasma", "plasma"},
+    {"viridis_r", "viridis_r"}, {"magma_r", "magma_r"}, {"inferno_r", "inferno_r"}, {"plasma_r", "plasma_r"}};
+constexpr std::pair<std::string_view, std::string_view> kPresets[] = {
+    {"ultrafast", "ultrafast"}, {"superfast", "superfast"}, {"veryfast", "veryfast"}, {"faster", "faster"},
+    {"fast", "fast"}, {"medium", "medium"}, {"slow", "slow"}};
+constexpr std::pair<std::string_view, int> kMsaa[] = {{"1", 1}, {"4", 4}};
 constexpr std::pair<std::string_view, PerturbedQuantity> kQuantities[] = {
     {"youngs_modulus", PerturbedQuantity::youngs_modulus},
     {"grammage", PerturbedQuantity::grammage},
@@ -278,6 +288,8 @@ private:
     void read_numerics(const Field& section);
     void read_time(const Field& section);
     void read_outputs(const Field& section);
+    void read_movie(const Field& section);
+    void read_render(const Field& section);
     void read_buckling(const Field& section);
     void read_perturbation(const Field& item);
 
@@ -513,6 +525,7 @@ void Loader::read_scene(const Field& root) {
         {"numerics", [&](const Field& f) { read_numerics(f); }},
         {"time", [&](const Field& f) { read_time(f); }},
         {"outputs", [&](const Field& f) { read_outputs(f); }},
+        {"render", [&](const Field& f) { read_render(f); }},
         {"buckling", [&](const Field& f) { read_buckling(f); }},
         {"perturbations",
          [&](const Field& f) {
@@ -624,8 +637,62 @@ void Loader::read_time(const Field& section) {
     });
 }
 
+void Loader::read_movie(const Field& section) {
+    MovieOutput& m = scene_.outputs.movie;
+    m.enabled = true;  // asking for a movie section means wanting the movie, unless enabled: false
+    read_map(section, {
+        {"enabled", store(m.enabled)},
+        {"format", store(m.format, kMovieFormats)},
+        {"fps", store(m.fps, 1, 240)},
+        {"sim_seconds_per_video_second", store(m.sim_seconds_per_video_second, above(0, "s"))},
+        {"start_s", store(m.start_s, at_least(0, "s"))},
+        {"width", store(m.width, 16, 3840)},
+        {"height", store(m.height, 16, 2160)},
+        {"preset", [&](const Field& f) { m.preset = std::string(choice(f, kPresets)); }},
+        {"crf", store(m.crf, 0, 51)},
+    });
+}
+
+void Loader::read_render(const Field& section) {
+    RenderOptions& r = scene_.render;
+    read_map(section, {
+        {"view", store(r.view, kViews)},
+        {"colormap", [&](const Field& f) { r.colormap = std::string(choice(f, kColormaps)); }},
+        {"strain_min", store(r.strain_min, finite(""))},
+        {"strain_max", store(r.strain_max, finite(""))},
+        {"thickness_exaggeration", store(r.thickness_exaggeration, above(0, ""))},
+        {"node_dots", store(r.node_dots)},
+        {"inset_plot", store(r.inset_plot)},
+        {"msaa_samples", [&](const Field& f) {
+             if (!f.node.IsScalar() || (f.node.Scalar() != "1" && f.node.Scalar() != "4"))
+                 fail(f.where, f.key, "must be 1 or 4 (got " + describe(f.node) + "); valid: 1 | 4");
+             r.msaa_samples = f.node.Scalar() == "1" ? 1 : 4;
+         }},
+        {"zoom_box_m",
+         [&](const Field& list) {
+             std::vector<double> v;
+             read_list(list, "[x0, y0, x1, y1]", "[x0, y0, x1, y1] in m with x0 < x1 and y0 < y1",
+                       [&](const Field& item) { v.push_back(number(item, finite("m"))); });
+             if (v.size() != 4 || !(v[0] < v[2]) || !(v[1] < v[3]))
+                 fail(list.where, list.key, "must be [x0, y0, x1, y1]; valid: four numbers in m with x0 < x1 and y0 < y1");
+             r.has_zoom_box = true;
+             std::copy(v.begin(), v.end(), r.zoom_box_m);
+         }},
+    });
+}
+
 void Loader::read_outputs(const Field& section) {
     read_map(section, {
+        {"movie", [&](const Field& f) { read_movie(f); }},
+        {"snapshots",
+         [&](const Field& list) {
+             read_list(list, "a sequence of times", "a sequence of times in [0, time.end_s] s, e.g. [0.1, 0.5]",
+                       [&](const Field& item) {
+                           scene_.outputs.snapshot_times_s.push_back(number(item, at_least(0, "s")));
+                       });
+         }},
+        {"snapshot_width", store(scene_.outputs.snapshot_width, 16, 3840)},
+        {"snapshot_height", store(scene_.outputs.snapshot_height, 16, 2160)},
         {"profiles_at_s",
          [&](const Field& list) {
              read_list(list, "a sequence of times", "a sequence of times in [0, time.end_s] s, e.g. [0.1, 0.5]",
@@ -738,6 +805,36 @@ void Loader::check_relations() {
     // Consumers step through the times in order; the order in the file carries no meaning.
     std::sort(profiles.begin(), profiles.end());
     profiles.erase(std::unique(profiles.begin(), profiles.end()), profiles.end());
+
+    std::vector<double>& snapshots = scene_.outputs.snapshot_times_s;
+    for (std::size_t i = 0; i < snapshots.size(); ++i) {
+        const std::string key = "outputs.snapshots." + std::to_string(i);
+        if (snapshots[i] > t.end_s)
+            fail(where_of(key), key,
+                 "must not exceed time.end_s = " + format(t.end_s) + " s (got " + format(snapshots[i]) +
+                     " s); valid: [0, " + format(t.end_s) + "] s");
+    }
+    std::sort(snapshots.begin(), snapshots.end());
+    snapshots.erase(std::unique(snapshots.begin(), snapshots.end()), snapshots.end());
+
+    // yuv420p halves the chroma planes: H.264 frames need even sizes (PNG output keeps the rule
+    // so that one scene can switch formats).
+    const Outputs& o = scene_.outputs;
+    for (const auto& [key, value] : {std::pair<std::string, int>{"outputs.movie.width", o.movie.width},
+                                     {"outputs.movie.height", o.movie.height},
+                                     {"outputs.snapshot_width", o.snapshot_width},
+                                     {"outputs.snapshot_height", o.snapshot_height}})
+        if (value % 2 != 0)
+            fail(where_of(key), key, "must be even (got " + std::to_string(value) + "); valid: even integers");
+    if (o.movie.enabled && o.movie.start_s > t.end_s)
+        fail(where_of("outputs.movie.start_s"), "outputs.movie.start_s",
+             "must not exceed time.end_s = " + format(t.end_s) + " s; valid: [0, " + format(t.end_s) + "] s");
+    const RenderOptions& r = scene_.render;
+    const double strain_max = r.strain_max < 0 ? scene_.web.break_strain : r.strain_max;
+    if (!(strain_max > r.strain_min))
+        fail(where_of("render.strain_max"), "render.strain_max",
+             "must exceed render.strain_min = " + format(r.strain_min) + " (got " + format(strain_max) +
+                 "); valid: > " + format(r.strain_min));
 
     const AirGust& gust = scene_.forces.air_gust;
     if (gust.shape != RampShape::step && gust.ramp_s <= 0.0)

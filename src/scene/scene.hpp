@@ -93,8 +93,42 @@ struct TimeControl {
     bool stop_at_break = true;
 };
 
+enum class MovieFormat { mp4, png, both };
+
+// outputs.movie: frames at fixed simulated-time spacing sim_seconds_per_video_second / fps.
+struct MovieOutput {
+    bool enabled = false;
+    MovieFormat format = MovieFormat::mp4;  // movie.mp4, frames/frame_00000.png ..., or both
+    int fps = 30;
+    double sim_seconds_per_video_second = 0.01;  // < 1 is slow motion
+    double start_s = 0.0;                        // simulated time of the first frame
+    int width = 1280, height = 720;
+    std::string preset = "veryfast";  // x264 preset
+    int crf = 20;
+};
+
 struct Outputs {
     std::vector<double> profile_times_s;
+    std::vector<double> snapshot_times_s;  // PNG pictures for reports
+    int snapshot_width = 1920, snapshot_height = 1080;
+    MovieOutput movie;
+    bool any_image() const { return movie.enabled || !snapshot_times_s.empty(); }
+};
+
+enum class RenderView { side, perspective };
+
+// How pictures look (renderer settings that belong to the scene).
+struct RenderOptions {
+    RenderView view = RenderView::side;
+    std::string colormap = "viridis";
+    double strain_min = 0.0;
+    double strain_max = -1.0;  // < 0: the break strain
+    double thickness_exaggeration = 40.0;
+    bool node_dots = false;
+    bool inset_plot = true;
+    bool has_zoom_box = false;
+    double zoom_box_m[4] = {0, 0, 0, 0};  // x0, y0, x1, y1
+    int msaa_samples = 4;
 };
 
 struct Buckling {
@@ -116,6 +150,7 @@ struct Scene {
     Numerics numerics;
     TimeControl time;
     Outputs outputs;
+    RenderOptions render;
     Buckling buckling;
     std::vector<Perturbation> perturbations;
 };

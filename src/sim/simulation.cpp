@@ -77,6 +77,14 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
     std::sort(profile_times.begin(), profile_times.end());
     std::size_t next_profile = 0;
     long next_sample = 0;
+    // Movie frames at start + k * interval (exact instants), and snapshot pictures.
+    const MovieOutput& movie = scene.outputs.movie;
+    const bool frames = opts.images && movie.enabled;
+    const double frame_interval = movie.sim_seconds_per_video_second / movie.fps;
+    long next_frame = 0;
+    auto frame_time = [&](long k) { return movie.start_s + k * frame_interval; };
+    std::vector<double> snapshot_times = opts.images ? scene.outputs.snapshot_times_s : std::vector<double>{};
+    std::size_t next_snapshot = 0;
     long rhs_outside = 0;
 
     double t = 0.0;
@@ -138,6 +146,16 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
             for (Observer* o : observers) o->on_profile_time(snap);
             ++next_profile;
         }
+        while (frames && frame_time(next_frame) <= end_s && t >= frame_time(next_frame)) {
+            take_snapshot(sys, t, snap);
+            for (Observer* o : observers) o->on_frame(snap);
+            ++next_frame;
+        }
+        while (next_snapshot < snapshot_times.size() && t >= snapshot_times[next_snapshot]) {
+            take_snapshot(sys, t, snap);
+            for (Observer* o : observers) o->on_snapshot_time(snap);
+            ++next_snapshot;
+        }
         if (t >= end_s || (broke && scene.time.stop_at_break)) break;
         if (opts.cancel && *opts.cancel) {
             interrupted = true;
@@ -146,9 +164,15 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
 
         double stop = std::min(end_s, next_sample * sample_s);
         if (next_profile < profile_times.size()) stop = std::min(stop, profile_times[next_profile]);
+        if (frames && frame_time(next_frame) <= end_s) stop = std::min(stop, frame_time(next_frame));
+        if (next_snapshot < snapshot_times.size()) stop = std::min(stop, snapshot_times[next_snapshot]);
         const bool lands = stop - t <= dt;
         const auto r = stepper.step(sys, t, state.y, f0, lands ? stop - t : dt);
-        t = (lands && !r.cut_at_event) ? stop : t + r.dt_taken;
+        const double t_next = (lands && !r.cut_at_event) ? stop : t + r.dt_taken;
+        const double t_mid = 0.5 * (t + t_next);  // roll rotation by the midpoint rule
+        state.roll1_angle_rad -= model.v1_at(t_mid) / model.r1 * (t_next - t);
+        state.roll2_angle_rad += model.v2_at(t_mid) / model.r2 * (t_next - t);
+        t = t_next;
         state.t = t;
         sys.derivative(t, state.y, f0);
         ++rhs_outside;

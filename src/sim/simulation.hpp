@@ -27,6 +27,7 @@ struct RunResult {
 struct RunOptions {
     bool progress = false;  // a progress line on stderr (the caller decides whether it is a terminal)
     const volatile std::sig_atomic_t* cancel = nullptr;  // set by a signal handler: stop, status "interrupted"
+    bool images = true;  // stop at movie frames and snapshots (off with --no-render: none is scheduled)
 };
 
 RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, const RunOptions& opts = {});

@@ -1,0 +1,12 @@
+# Writes every shader of SHADER_DIR into OUT as C++ raw strings, so the binary runs from anywhere.
+file(GLOB shader_files "${SHADER_DIR}/*.vert" "${SHADER_DIR}/*.frag")
+list(SORT shader_files)
+set(body "// Generated from shaders/ by shaders/embed.cmake. Do not edit.\n#include \"render/shader_sources.hpp\"\n\n#include <string>\n\nnamespace opendraw {\n\nconst char* shader_source(std::string_view name) {\n")
+foreach(f ${shader_files})
+  get_filename_component(n "${f}" NAME)
+  file(READ "${f}" text)
+  string(APPEND body "    if (name == \"${n}\") return R\"glsl(${text})glsl\";\n")
+endforeach()
+string(APPEND body "    return nullptr;\n}\n\n}  // namespace opendraw\n")
+file(WRITE "${OUT}.tmp" "${body}")
+file(COPY_FILE "${OUT}.tmp" "${OUT}" ONLY_IF_DIFFERENT)

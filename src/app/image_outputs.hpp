@@ -1,0 +1,41 @@
+// The picture half of a run: an observer that hands movie frames and snapshots to a worker thread,
+// which renders them (OSMesa) and encodes them (MP4 and/or PNG) while the simulation goes on.
+// Files appear under their final names only when complete:
+//   movie.mp4.partial -> movie.mp4            frames.partial/ -> frames/
+// A run that stops early (interrupt, divergence, error) finishes the movie as a playable
+// movie.incomplete.mp4 and leaves frames.partial/; a previous movie.mp4 or frames/ stays untouched.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+
+#include "scene/scene.hpp"
+#include "sim/observer.hpp"
+
+namespace opendraw {
+
+class ImageOutputs final : public Observer {
+public:
+    ImageOutputs(const Scene& scene, const std::filesystem::path& dir);
+    ~ImageOutputs() override;  // without commit(): as for a run that stopped early
+
+    void on_sample(const Snapshot& s) override;
+    void on_frame(const Snapshot& s) override;
+    void on_snapshot_time(const Snapshot& s) override;
+
+    // Waits for the worker, then renames the outputs to their final names. Throws if the worker failed.
+    void commit();
+    // Waits for the worker and keeps what was made under the early-stop names.
+    void abandon();
+    long frames_done() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// The renderer settings a scene asks for (pictures of `width` x `height`).
+struct RenderSettings;
+RenderSettings render_settings_for(const Scene& scene, int width, int height);
+
+}  // namespace opendraw

@@ -1,0 +1,191 @@
+#include "encode/mp4.hpp"
+
+#include <stdexcept>
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+#include <libavutil/opt.h>
+#include <libswscale/swscale.h>
+}
+
+namespace opendraw {
+
+namespace {
+
+std::string av_error_text(int err) {
+    char buf[AV_ERROR_MAX_STRING_SIZE] = {};
+    av_strerror(err, buf, sizeof buf);
+    return buf;
+}
+
+struct CodecContextDeleter {
+    void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
+};
+struct FrameDeleter {
+    void operator()(AVFrame* f) const { av_frame_free(&f); }
+};
+struct PacketDeleter {
+    void operator()(AVPacket* p) const { av_packet_free(&p); }
+};
+struct SwsDeleter {
+    void operator()(SwsContext* s) const { sws_freeContext(s); }
+};
+// Closing the file here, not in finish(), is what makes the no-trailer path of the destructor work.
+struct OutputContextDeleter {
+    void operator()(AVFormatContext* f) const {
+        if (!(f->oformat->flags & AVFMT_NOFILE)) avio_closep(&f->pb);
+        avformat_free_context(f);
+    }
+};
+
+}  // namespace
+
+struct Mp4Writer::Impl {
+    std::string path;
+    Mp4Settings settings;
+    // Declaration order = reverse destruction order: the encoder goes before the file it feeds.
+    std::unique_ptr<AVFormatContext, OutputContextDeleter> format;
+    std::unique_ptr<AVCodecContext, CodecContextDeleter> encoder;
+    std::unique_ptr<SwsContext, SwsDeleter> sws;
+    std::unique_ptr<AVFrame, FrameDeleter> frame;
+    std::unique_ptr<AVPacket, PacketDeleter> packet;
+    AVStream* stream = nullptr;  // owned by `format`
+    long frames = 0;
+    bool finished = false;
+
+    [[noreturn]] void fail(const std::string& what, int err) const {
+        throw std::runtime_error("mp4 '" + path + "': " + what + ": " + av_error_text(err));
+    }
+    void check(int err, const std::string& what) const {
+        if (err < 0) fail(what, err);
+    }
+
+    // Drains every packet the encoder has ready; after a null frame that is all of them.
+    void write_packets() {
+        for (;;) {
+            int err = avcodec_receive_packet(encoder.get(), packet.get());
+            if (err == AVERROR(EAGAIN) || err == AVERROR_EOF) return;
+            check(err, "encoding");
+            // Duration in codec ticks before rescaling, else the last frame's duration is lost
+            // and the movie comes out short (toolchain.md).
+            packet->duration = 1;
+            av_packet_rescale_ts(packet.get(), encoder->time_base, stream->time_base);
+            packet->stream_index = stream->index;
+            err = av_interleaved_write_frame(format.get(), packet.get());  // takes the packet's data
+            check(err, "writing a packet");
+        }
+    }
+};
+
+Mp4Writer::Mp4Writer(const std::filesystem::path& path, const Mp4Settings& settings)
+    : impl_(std::make_unique<Impl>()) {
+    Impl& m = *impl_;
+    m.path = path.string();
+    m.settings = settings;
+    if (settings.width <= 0 || settings.height <= 0 || settings.width % 2 || settings.height % 2)
+        throw std::invalid_argument("mp4 '" + m.path + "': width and height must be positive and even, got " +
+                                    std::to_string(settings.width) + "x" + std::to_string(settings.height));
+    if (settings.fps <= 0)
+        throw std::invalid_argument("mp4 '" + m.path + "': fps must be positive, got " + std::to_string(settings.fps));
+    if (settings.crf < 0 || settings.crf > 51)  // FFmpeg accepts any crf >= -1 and x264 clamps silently
+        throw std::invalid_argument("mp4 '" + m.path + "': crf must be in 0..51, got " + std::to_string(settings.crf));
+    if (settings.threads < 0)
+        throw std::invalid_argument("mp4 '" + m.path + "': threads must be >= 0, got " +
+                                    std::to_string(settings.threads));
+
+    // libx264 prints banners and statistics at INFO; leave any level the application chose itself.
+    if (av_log_get_level() == AV_LOG_INFO) av_log_set_level(AV_LOG_ERROR);
+
+    // "file:" keeps a name containing ':' from being read as a protocol; faststart reopens this URL.
+    const std::string url = "file:" + m.path;
+    AVFormatContext* format = nullptr;
+    m.check(avformat_alloc_output_context2(&format, nullptr, "mp4", url.c_str()), "creating the MP4 muxer");
+    m.format.reset(format);
+
+    const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
+    if (!codec) m.fail("finding the libx264 encoder", AVERROR_ENCODER_NOT_FOUND);
+    m.stream = avformat_new_stream(format, nullptr);
+    if (!m.stream) m.fail("adding the video stream", AVERROR(ENOMEM));
+    m.encoder.reset(avcodec_alloc_context3(codec));
+    if (!m.encoder) m.fail("allocating the encoder", AVERROR(ENOMEM));
+
+    AVCodecContext* enc = m.encoder.get();
+    enc->width = settings.width;
+    enc->height = settings.height;
+    enc->time_base = AVRational{1, settings.fps};
+    enc->framerate = AVRational{settings.fps, 1};
+    enc->pix_fmt = AV_PIX_FMT_YUV420P;
+    enc->color_primaries = AVCOL_PRI_BT709;
+    enc->color_trc = AVCOL_TRC_BT709;
+    enc->colorspace = AVCOL_SPC_BT709;
+    enc->color_range = AVCOL_RANGE_MPEG;
+    enc->thread_count = settings.threads;
+    if (format->oformat->flags & AVFMT_GLOBALHEADER) enc->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
+    m.check(av_opt_set(enc->priv_data, "preset", settings.preset.c_str(), 0), "setting preset " + settings.preset);
+    m.check(av_opt_set_double(enc->priv_data, "crf", settings.crf, 0), "setting crf " + std::to_string(settings.crf));
+    // An unknown preset only surfaces here; the file is not created yet.
+    m.check(avcodec_open2(enc, codec, nullptr), "opening libx264 (preset " + settings.preset + ")");
+    m.check(avcodec_parameters_from_context(m.stream->codecpar, enc), "copying the stream parameters");
+    m.stream->time_base = enc->time_base;  // a hint; the muxer picks its own in write_header
+
+    m.sws.reset(sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGB24, settings.width, settings.height,
+                               AV_PIX_FMT_YUV420P, SWS_BILINEAR | SWS_ACCURATE_RND, nullptr, nullptr, nullptr));
+    if (!m.sws) m.fail("creating the RGB to YUV converter", AVERROR(EINVAL));
+    // sws_scale defaults to BT.601: write BT.709 limited range to match the tags. The source
+    // table is ignored for RGB input; 1 = full-range source, 0 = limited-range destination.
+    const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
+    if (sws_setColorspaceDetails(m.sws.get(), bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16) < 0)
+        m.fail("setting BT.709 conversion", AVERROR(ENOSYS));
+
+    m.frame.reset(av_frame_alloc());
+    m.packet.reset(av_packet_alloc());
+    if (!m.frame || !m.packet) m.fail("allocating frame and packet", AVERROR(ENOMEM));
+    m.frame->format = enc->pix_fmt;
+    m.frame->width = enc->width;
+    m.frame->height = enc->height;
+    m.check(av_frame_get_buffer(m.frame.get(), 0), "allocating the frame buffer");
+
+    m.check(avio_open(&format->pb, url.c_str(), AVIO_FLAG_WRITE), "opening the file");
+    AVDictionary* options = nullptr;
+    av_dict_set(&options, "movflags", "+faststart", 0);
+    const int err = avformat_write_header(format, &options);
+    av_dict_free(&options);
+    m.check(err, "writing the MP4 header");
+}
+
+Mp4Writer::~Mp4Writer() = default;
+
+void Mp4Writer::add_frame(const Image& image) {
+    Impl& m = *impl_;
+    if (m.finished) throw std::logic_error("mp4 '" + m.path + "': add_frame after finish");
+    if (image.width != m.settings.width || image.height != m.settings.height ||
+        image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3)
+        throw std::invalid_argument("mp4 '" + m.path + "': frame is " + std::to_string(image.width) + "x" +
+                                    std::to_string(image.height) + ", movie is " + std::to_string(m.settings.width) +
+                                    "x" + std::to_string(m.settings.height));
+    // The encoder may still reference the previous picture's buffer.
+    m.check(av_frame_make_writable(m.frame.get()), "preparing the frame");
+    const std::uint8_t* src[1] = {image.rgb.data()};
+    const int src_stride[1] = {3 * image.width};
+    sws_scale(m.sws.get(), src, src_stride, 0, image.height, m.frame->data, m.frame->linesize);
+    m.frame->pts = m.frames;
+    m.check(avcodec_send_frame(m.encoder.get(), m.frame.get()), "encoding frame " + std::to_string(m.frames));
+    m.write_packets();
+    ++m.frames;
+}
+
+void Mp4Writer::finish() {
+    Impl& m = *impl_;
+    if (m.finished) return;
+    // Set first: after a failure here the writer must not retry; the destructor just closes.
+    m.finished = true;
+    m.check(avcodec_send_frame(m.encoder.get(), nullptr), "flushing the encoder");
+    m.write_packets();
+    m.check(av_write_trailer(m.format.get()), "writing the MP4 trailer");
+    m.check(avio_closep(&m.format->pb), "closing the file");
+}
+
+long Mp4Writer::frames_written() const { return impl_->frames; }
+
+}  // namespace opendraw

@@ -1,0 +1,65 @@
+// Draws one frame of the open draw: the rolls with moving surface marks, the web as a ribbon
+// coloured by bond strain, the release and attach points, the phi1 arc, a colour bar, a HUD and
+// an inset plot of eps_T(t). It receives snapshots only and never calls into the physics.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "encode/image.hpp"
+#include "observe/snapshot.hpp"
+#include "render/camera.hpp"
+#include "render/colormap.hpp"
+
+namespace opendraw {
+
+struct RenderGeometry {
+    double L = 1.38, r1 = 0.675, r2 = 0.675;  // roll centres at (0,0) and (L,0)
+    double thickness_m = 1e-4, width_m = 8.6;
+};
+
+enum class ViewKind { side, perspective };
+
+struct RenderSettings {
+    int width = 1280, height = 720, msaa = 4;
+    ViewKind view = ViewKind::side;
+    std::string colormap = "viridis";
+    double strain_min = 0.0, strain_max = 0.04;  // fixed colour range
+    double break_strain = 0.04;                  // bonds above it are highlighted
+    double thickness_exaggeration = 40.0;        // ribbon thickness = T times this
+    bool node_dots = false;
+    bool inset_plot = true;
+    bool show_release_marker = true;
+    std::optional<ViewBox> zoom_box;  // world box to show instead of the automatic framing
+    std::string title;
+};
+
+struct FrameInput {
+    const Snapshot* web = nullptr;
+    const std::vector<std::pair<double, double>>* eps_T_history = nullptr;  // (t, eps_T) so far, may be null
+};
+
+class Renderer {
+public:
+    Renderer(const RenderGeometry& geometry, const RenderSettings& settings);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    Image render(const FrameInput& frame);
+    // The world box the side view shows for this snapshot (automatic framing or the zoom box).
+    ViewBox view_box(const Snapshot& web) const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+// Geometry of the phi1 annotation: an arc about roll 1's centre from the line of centres (0)
+// to phi1, at radius `radius`, as `segments + 1` points.
+std::vector<std::pair<double, double>> phi1_arc_points(double phi1_rad, double radius, int segments);
+
+}  // namespace opendraw
