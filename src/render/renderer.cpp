@@ -384,8 +384,8 @@ struct Renderer::Impl {
                (geo.r1 + 44 * px) * std::sin(phi1), 1.5 * px, kAnnotation);
         if (set.show_release_marker) {
             const double rx = geo.r1 * std::cos(phi1), ry = geo.r1 * std::sin(phi1);
-            w.ring(rx, ry, 8 * px, 2.5 * px, kRelease);
-            w.disc(rx, ry, 2.5 * px, kRelease, 12);
+            w.ring(rx, ry, 9 * px, 3 * px, kRelease);
+            w.disc(rx, ry, 3 * px, kRelease, 12);
         }
         const double ax = s.x_m[s.nodes - 1], ay = s.y_m[s.nodes - 1];
         w.ring(ax, ay, 8 * px, 2.5 * px, kAttach);

@@ -663,6 +663,7 @@ void Loader::read_render(const Field& section) {
         {"thickness_exaggeration", store(r.thickness_exaggeration, above(0, ""))},
         {"node_dots", store(r.node_dots)},
         {"inset_plot", store(r.inset_plot)},
+        {"release_marker", store(r.release_marker)},
         {"msaa_samples", [&](const Field& f) {
              if (!f.node.IsScalar() || (f.node.Scalar() != "1" && f.node.Scalar() != "4"))
                  fail(f.where, f.key, "must be 1 or 4 (got " + describe(f.node) + "); valid: 1 | 4");

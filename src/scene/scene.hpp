@@ -126,6 +126,7 @@ struct RenderOptions {
     double thickness_exaggeration = 40.0;
     bool node_dots = false;
     bool inset_plot = true;
+    bool release_marker = true;
     bool has_zoom_box = false;
     double zoom_box_m[4] = {0, 0, 0, 0};  // x0, y0, x1, y1
     int msaa_samples = 4;

@@ -1,0 +1,5 @@
+# Golden frame: steady open draw, side view (tests/test_render.cpp).
+name: golden_steady_side
+web: {viscosity_m2_per_s: 30}
+time: {end_s: 0.06, sample_interval_s: 1.0e-3}
+outputs: {snapshots: [0.06], snapshot_width: 640, snapshot_height: 360}

@@ -1,0 +1,121 @@
+// Movie and picture files of a run (issue: renderer and encoder): the MP4 decodes to what the
+// scene asked for, a PNG sequence has one file per frame, --no-render makes none, and SIGINT
+// leaves the previous complete movie intact.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "cli_helpers.hpp"
+#include "encode/png.hpp"
+#include "video_probe.hpp"
+
+using namespace opendraw;
+using namespace opendraw::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+// 21 frames: t = 0, 1, ..., 20 ms at 10 fps with 0.01 simulated seconds per video second.
+const char* kMovieScene =
+    "name: movie_test\n"
+    "web: {viscosity_m2_per_s: 30}\n"
+    "time: {end_s: 0.02, sample_interval_s: 1.0e-3}\n"
+    "outputs:\n"
+    "  movie: {fps: 10, sim_seconds_per_video_second: 0.01, width: 320, height: 180, format: FORMAT}\n";
+
+std::string scene_with(const std::string& format) {
+    std::string s = kMovieScene;
+    s.replace(s.find("FORMAT"), 6, format);
+    return s;
+}
+
+}  // namespace
+
+TEST(Movie, Mp4HasTheCodecSizePixelFormatFramesAndDurationOfTheScene) {
+    const fs::path dir = scratch_dir("movie");
+    write_text(dir / "m.yaml", scene_with("mp4"));
+    const CommandResult r = run_opendraw(dir, "run m.yaml --out out");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("movie: out/movie.mp4"), std::string::npos) << r.output;
+    const VideoInfo v = probe_video((dir / "out" / "movie.mp4").string());
+    EXPECT_EQ(v.codec, "h264");
+    EXPECT_EQ(v.width, 320);
+    EXPECT_EQ(v.height, 180);
+    EXPECT_EQ(v.pix_fmt, "yuv420p");
+    EXPECT_EQ(v.frames, 21);
+    EXPECT_NEAR(v.duration_s, 2.1, 1e-3);
+    EXPECT_EQ(v.color_primaries, "bt709");
+    EXPECT_EQ(v.color_space, "bt709");
+    EXPECT_FALSE(fs::exists(dir / "out" / "movie.mp4.partial"));
+    fs::remove_all(dir);
+}
+
+TEST(Movie, PngSequenceHasOneFilePerFrame) {
+    const fs::path dir = scratch_dir("frames");
+    write_text(dir / "m.yaml", scene_with("png"));
+    const CommandResult r = run_opendraw(dir, "run m.yaml --out out --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    long count = 0;
+    for (const auto& e : fs::directory_iterator(dir / "out" / "frames")) {
+        ++count;
+        EXPECT_EQ(e.path().extension(), ".png");
+    }
+    EXPECT_EQ(count, 21);
+    const Image last = read_png(dir / "out" / "frames" / "frame_00020.png");
+    EXPECT_EQ(last.width, 320);
+    EXPECT_EQ(last.height, 180);
+    EXPECT_FALSE(fs::exists(dir / "out" / "movie.mp4"));
+    EXPECT_FALSE(fs::exists(dir / "out" / "frames.partial"));
+    fs::remove_all(dir);
+}
+
+TEST(Movie, NoRenderMakesNoPictures) {
+    const fs::path dir = scratch_dir("norender");
+    write_text(dir / "m.yaml", scene_with("both"));
+    const CommandResult r = run_opendraw(dir, "run m.yaml --out out --no-render --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(dir / "out")) files.push_back(e.path().filename().string());
+    std::sort(files.begin(), files.end());
+    EXPECT_EQ(files, (std::vector<std::string>{"summary.json", "timeseries.csv"}));
+    fs::remove_all(dir);
+}
+
+TEST(Movie, InterruptKeepsThePreviousMovieAndLeavesAPlayableIncompleteOne) {
+    const fs::path dir = scratch_dir("sigint");
+    write_text(dir / "m.yaml",
+               "name: long_movie\nweb: {viscosity_m2_per_s: 30}\ntime: {end_s: 0.5, sample_interval_s: 1.0e-3}\n"
+               "outputs:\n  movie: {fps: 30, sim_seconds_per_video_second: 0.01, width: 640, height: 360}\n");
+    fs::create_directories(dir / "out");
+    write_text(dir / "out" / "movie.mp4", "the previous, complete movie\n");
+    const pid_t pid = fork();
+    if (pid == 0) {
+        chdir(dir.c_str());
+        const int devnull = open("/dev/null", O_WRONLY);
+        dup2(devnull, 1), dup2(devnull, 2);
+        execl(OPENDRAW_BIN, OPENDRAW_BIN, "run", "m.yaml", "--out", "out", static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    // Wait until a few frames are in the partial movie, then interrupt.
+    const fs::path partial = dir / "out" / "movie.mp4.partial";
+    for (int i = 0; i < 400 && !(fs::exists(partial) && fs::file_size(partial) > 20000); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    ASSERT_TRUE(fs::exists(partial)) << "the run never started its movie";
+    kill(pid, SIGINT);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    EXPECT_EQ(read_text(dir / "out" / "movie.mp4"), "the previous, complete movie\n");
+    EXPECT_FALSE(fs::exists(partial));
+    EXPECT_FALSE(fs::exists(dir / "out" / "summary.json"));
+    const VideoInfo v = probe_video((dir / "out" / "movie.incomplete.mp4").string());
+    EXPECT_GT(v.frames, 0);
+    EXPECT_LT(v.frames, 1501);
+    fs::remove_all(dir);
+}
