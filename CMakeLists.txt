@@ -60,3 +60,8 @@ if(OPENDRAW_LONG_TESTS)
   target_compile_definitions(opendraw_long_tests PRIVATE OPENDRAW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(opendraw_long_tests PROPERTIES LABELS long DISCOVERY_TIMEOUT 60)
 endif()
+
+# Benchmarks: built on request (`cmake --build build --target bench`), never run by ctest.
+add_executable(bench_render_pipeline EXCLUDE_FROM_ALL bench/render_pipeline.cpp)
+target_link_libraries(bench_render_pipeline PRIVATE opendraw_core)
+add_custom_target(bench DEPENDS bench_render_pipeline)

@@ -1,0 +1,94 @@
+// Frames per second of rendering alone, encoding alone and the full run (simulation, rendering
+// and encoding concurrently) for a 720p 4x-MSAA movie. Measured side by side in one process;
+// quote the ratios, absolute numbers on these machines drift by ~1.3x between runs.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <vector>
+
+#include "app/image_outputs.hpp"
+#include "encode/mp4.hpp"
+#include "render/renderer.hpp"
+#include "sim/simulation.hpp"
+
+using namespace opendraw;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct Collect final : Observer {
+    std::vector<Snapshot> frames;
+    void on_frame(const Snapshot& s) override { frames.push_back(s); }
+};
+
+Scene movie_scene(int frames, const std::string& preset) {
+    Scene s;
+    s.name = "bench_movie";
+    s.web.viscosity_m2_per_s = 30.0;
+    s.outputs.movie.enabled = true;
+    s.outputs.movie.fps = 30;
+    s.outputs.movie.sim_seconds_per_video_second = 0.003;  // slow motion: rendering, not physics, is the load
+    s.outputs.movie.start_s = 0.1;
+    s.outputs.movie.preset = preset;
+    s.time.end_s = 0.1 + (frames - 1) * 0.003 / 30;
+    s.time.sample_interval_s = 1e-3;
+    return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const int frames = argc > 1 ? std::atoi(argv[1]) : 150;
+    const std::string preset = argc > 2 ? argv[2] : "ultrafast";
+    const Scene scene = movie_scene(frames, preset);
+    const fs::path dir = fs::temp_directory_path() / "opendraw_bench_render";
+    fs::create_directories(dir);
+
+    // The frames' web states, from the simulation alone (not timed).
+    Collect collect;
+    RunOptions only_frames;
+    simulate(scene, {&collect}, only_frames);
+
+    const RenderGeometry geo{scene.geometry.center_distance_m, scene.geometry.roll1_radius_m,
+                             scene.geometry.roll2_radius_m, scene.web.thickness_m, scene.web.width_m};
+    Renderer renderer(geo, render_settings_for(scene, 1280, 720));
+    std::vector<std::pair<double, double>> history;
+    std::vector<Image> images;
+    auto t0 = Clock::now();
+    for (const Snapshot& s : collect.frames) {
+        history.emplace_back(s.t_s, s.eps_T);
+        images.push_back(renderer.render({&s, &history}));
+    }
+    const double render_s = seconds(t0);
+
+    t0 = Clock::now();
+    {
+        Mp4Writer mp4(dir / "encode_only.mp4", Mp4Settings{1280, 720, 30, preset, 20, 1});
+        for (const Image& img : images) mp4.add_frame(img);
+        mp4.finish();
+    }
+    const double encode_s = seconds(t0);
+
+    t0 = Clock::now();
+    {
+        ImageOutputs outputs(scene, dir);
+        simulate(scene, {&outputs}, RunOptions{});
+        outputs.commit();
+    }
+    const double full_s = seconds(t0);
+
+    const double n = static_cast<double>(images.size());
+    const double render_fps = n / render_s, encode_fps = n / encode_s, full_fps = n / full_s;
+    const double slower = std::min(render_fps, encode_fps);
+    std::printf("| stage (%zu frames, 1280x720, 4x MSAA, x264 %s) | fps | vs slower stage |\n", images.size(),
+                preset.c_str());
+    std::printf("| --- | --- | --- |\n");
+    std::printf("| rendering alone | %.1f | %.2f |\n", render_fps, render_fps / slower);
+    std::printf("| encoding alone | %.1f | %.2f |\n", encode_fps, encode_fps / slower);
+    std::printf("| full run (simulate + render + encode) | %.1f | %.2f |\n", full_fps, full_fps / slower);
+    fs::remove_all(dir);
+    return 0;
+}
