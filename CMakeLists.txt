@@ -58,7 +58,8 @@ if(OPENDRAW_LONG_TESTS)
   add_executable(opendraw_long_tests ${OPENDRAW_LONG_TESTS})
   target_link_libraries(opendraw_long_tests PRIVATE opendraw_core GTest::gtest_main)
   target_compile_definitions(opendraw_long_tests PRIVATE OPENDRAW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  gtest_discover_tests(opendraw_long_tests PROPERTIES LABELS long DISCOVERY_TIMEOUT 60)
+  # COST: start the long tests first so they overlap the fast ones under ctest -j.
+  gtest_discover_tests(opendraw_long_tests PROPERTIES LABELS long COST 10000 DISCOVERY_TIMEOUT 60)
 endif()
 
 # Benchmarks: built on request (`cmake --build build --target bench`), never run by ctest.

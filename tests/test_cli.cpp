@@ -42,6 +42,9 @@ const BadInput kBadInputs[] = {
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 
+// Readable parameter names in ctest's listing (found by gtest through ADL).
+[[maybe_unused]] void PrintTo(const BadInput& b, std::ostream* os) { *os << b.label; }
+
 }  // namespace
 
 TEST_P(BadInputTest, ExitsTwoNamesTheKeyAndWritesNothing) {
