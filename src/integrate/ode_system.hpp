@@ -1,11 +1,19 @@
 // The narrow interface between a stepper and the physics (boost::odeint's system role):
-// state in, derivative out, and whether the state just evaluated has crossed an event.
-// A stepper knows nothing of rolls or webs.
+// state in, derivative out, events of the state just evaluated, and the band structure of the
+// Jacobian for implicit steppers. A stepper knows nothing of rolls or webs.
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace opendraw {
+
+// Reordering of the state that makes the Jacobian banded: banded index b holds state index
+// order[b]; rows of df/dy depend only on columns within [b - lower, b + upper].
+struct BandStructure {
+    std::vector<int> order;
+    int lower = 0, upper = 0;
+};
 
 class OdeSystem {
 public:
@@ -14,6 +22,11 @@ public:
     // True if the state passed to the last derivative() call has crossed an event condition
     // (release or attach): the stepper then cuts its step there.
     virtual bool event_pending() const { return false; }
+    // Continuous form of the same test for root finding: > 0 exactly when event_pending().
+    virtual double event_margin() const { return -1.0; }
+    virtual BandStructure band_structure() const { return {}; }
+    // Natural size of each state component (the error a relative tolerance is measured against).
+    virtual Eigen::VectorXd state_scales(const Eigen::VectorXd& y) const { return Eigen::VectorXd::Ones(y.size()); }
 };
 
 }  // namespace opendraw

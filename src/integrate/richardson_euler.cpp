@@ -5,7 +5,8 @@
 
 namespace opendraw {
 
-RichardsonEuler::RichardsonEuler(int extrapolations) : m_(extrapolations), table_(extrapolations + 1) {}
+RichardsonEuler::RichardsonEuler(int extrapolations, double macro_step_s)
+    : m_(extrapolations), macro_step_s_(macro_step_s), table_(extrapolations + 1) {}
 
 int RichardsonEuler::euler_sequence(OdeSystem& sys, double t, const Eigen::VectorXd& y,
                                     const Eigen::VectorXd& f0, double dt, int level, bool watch_events,
@@ -24,6 +25,7 @@ int RichardsonEuler::euler_sequence(OdeSystem& sys, double t, const Eigen::Vecto
 
 RichardsonEuler::Result RichardsonEuler::step(OdeSystem& sys, double t, Eigen::VectorXd& y,
                                               const Eigen::VectorXd& f0, double dt) {
+    if (macro_step_s_ > 0.0 && macro_step_s_ < dt) dt = macro_step_s_;
     // The finest sequence goes first, so a crossed event shortens the step before the coarse work.
     const int substeps = 1 << m_;
     const int done = euler_sequence(sys, t, y, f0, dt, m_, m_ > 0, table_[m_]);

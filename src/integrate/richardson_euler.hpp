@@ -9,23 +9,20 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "integrate/ode_system.hpp"
+#include "integrate/stepper.hpp"
 
 namespace opendraw {
 
-class RichardsonEuler {
+class RichardsonEuler final : public Stepper {
 public:
-    explicit RichardsonEuler(int extrapolations);
+    // macro_step_s: the fixed macro step (0 only for use through step() with explicit dt).
+    explicit RichardsonEuler(int extrapolations, double macro_step_s = 0.0);
 
-    struct Result {
-        double dt_taken;
-        bool cut_at_event;
-    };
-    // Advances y from t over at most dt. f0 must hold the derivative at (t, y). Counts RHS calls.
-    Result step(OdeSystem& sys, double t, Eigen::VectorXd& y, const Eigen::VectorXd& f0, double dt);
+    // Advances y from t over min(macro step, dt). f0 must hold the derivative at (t, y).
+    Result step(OdeSystem& sys, double t, Eigen::VectorXd& y, const Eigen::VectorXd& f0, double dt) override;
 
     int extrapolations() const { return m_; }
-    long rhs_evaluations() const { return rhs_; }
+    long rhs_evaluations() const override { return rhs_; }
     // Largest x such that the scheme's stability polynomial R satisfies |R(-s)| <= 1 on [0, x]:
     // a macro step is stable on a real decay rate lambda if dt * lambda <= x.
     static double real_stability_limit(int extrapolations);
@@ -37,6 +34,7 @@ private:
                        double dt, int level, bool watch_events, Eigen::VectorXd& out);
 
     int m_;
+    double macro_step_s_;
     long rhs_ = 0;
     std::vector<Eigen::VectorXd> table_;
     Eigen::VectorXd f_;

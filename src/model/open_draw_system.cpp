@@ -126,16 +126,17 @@ void OpenDrawSystem::probe_events(double t, const Eigen::VectorXd& y) {
         p.roll2_normal_force_N = 0.0;
         p.roll2_threshold_N = 1.0;
     }
-    // P15: the most upstream free node inside roll 2.
+    // P15: the most upstream free node inside roll 2, and how close the nearest one is.
     p.attach_node = -1;
     const double r2sq = m.r2 * m.r2;
+    double nearest_sq = 1e300;
     for (int i = 1; i + 1 < n; ++i) {
         const double dx = x_[i] - m.L;
-        if (dx * dx + y_[i] * y_[i] < r2sq) {
-            p.attach_node = i;
-            break;
-        }
+        const double d_sq = dx * dx + y_[i] * y_[i];
+        nearest_sq = std::min(nearest_sq, d_sq);
+        if (p.attach_node < 0 && d_sq < r2sq) p.attach_node = i;
     }
+    p.attach_margin_m = m.r2 - std::sqrt(nearest_sq);
     p.eps_T = n >= 2 ? bond_len_[n - 2] / m.a0 - 1.0 : 0.0;
 }
 
@@ -161,6 +162,43 @@ void OpenDrawSystem::update_health() {
     }
     // A NaN state must not look like an event.
     if (!p.finite) p.attach_node = -1, p.roll1_normal_force_N = 0.0, p.roll2_normal_force_N = 0.0;
+}
+
+double OpenDrawSystem::event_margin() const {
+    // Each condition as a signed margin in its own natural unit; > 0 exactly when it holds.
+    const Probe& p = probe_;
+    double g = (p.roll1_normal_force_N - p.roll1_threshold_N) / p.roll1_threshold_N;
+    if (std::isfinite(model_.roll2_adhesion_N_per_m))
+        g = std::max(g, (p.roll2_normal_force_N - p.roll2_threshold_N) / p.roll2_threshold_N);
+    return std::max(g, p.attach_margin_m / model_.a0);
+}
+
+BandStructure OpenDrawSystem::band_structure() const {
+    // Node-interleaved: phi0, then (x, y, vx, vy) of each free node, then psi_end. A free node's
+    // acceleration depends on the nodes two either side (bending), i.e. 11 places in this order.
+    const int k = n_ - 2;
+    const PackedLayout lay{k};
+    BandStructure b;
+    b.order.reserve(lay.dim());
+    b.order.push_back(kPhi0);
+    for (int i = 0; i < k; ++i)
+        for (int off : {lay.x(), lay.y(), lay.vx(), lay.vy()}) b.order.push_back(off + i);
+    b.order.push_back(kPsiEnd);
+    b.lower = b.upper = 11;
+    return b;
+}
+
+Eigen::VectorXd OpenDrawSystem::state_scales(const Eigen::VectorXd& y) const {
+    // A relative tolerance then means: positions to rtol * a0 (i.e. strain to rtol), velocities
+    // to rtol * v2, roll angles to the angle of rtol * a0 of arc.
+    const int k = n_ - 2;
+    const PackedLayout lay{k};
+    Eigen::VectorXd s(y.size());
+    s[kPhi0] = model_.a0 / model_.r1;
+    s[kPsiEnd] = model_.a0 / model_.r2;
+    s.segment(lay.x(), 2 * k).setConstant(model_.a0);
+    s.segment(lay.vx(), 2 * k).setConstant(model_.speed_m_per_s);
+    return s;
 }
 
 bool OpenDrawSystem::apply_events(double t) {

@@ -18,6 +18,7 @@ struct Probe {
     double roll2_normal_force_N = 0;
     double roll2_threshold_N = 0;
     int attach_node = -1;             // most upstream free node inside roll 2, or -1
+    double attach_margin_m = -1;      // r2 - distance of the nearest free node to roll 2's centre
     double eps_T = 0;                 // P17
     double eps_max = 0;
     int eps_max_bond = 0;
@@ -34,6 +35,9 @@ public:
 
     void derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) override;
     bool event_pending() const override { return probe_.any_event(); }
+    double event_margin() const override;
+    BandStructure band_structure() const override;
+    Eigen::VectorXd state_scales(const Eigen::VectorXd& y) const override;
 
     // Recompute per-node and per-bond coefficients after the node count or material changed.
     void rebuild();

@@ -42,6 +42,7 @@ private:
 std::string integrator_name(IntegratorKind kind) {
     switch (kind) {
         case IntegratorKind::richardson_euler: return "richardson_euler";
+        case IntegratorKind::seulex: return "seulex";
     }
     return "unknown";
 }
@@ -65,8 +66,15 @@ std::string open_draw_summary_json(const Scene& scene, const RunResult& r) {
     else j.null("break_time_s");
     j.number("break_strain", scene.web.break_strain);
     j.text("integrator", integrator_name(scene.numerics.integrator));
-    j.integer("extrapolations", scene.numerics.extrapolations);
-    j.number("macro_step_s", r.macro_step_s);
+    if (scene.numerics.integrator == IntegratorKind::richardson_euler) {
+        j.integer("extrapolations", scene.numerics.extrapolations);
+        j.number("macro_step_s", r.macro_step_s);
+    } else {
+        j.number("rtol", scene.numerics.rtol);
+        j.integer("stages", scene.numerics.stages);
+        j.integer("jacobian_evaluations", r.jacobian_evaluations);
+        j.integer("rejected_steps", r.rejected_steps);
+    }
     j.integer("steps", r.steps);
     j.integer("rhs_evaluations", r.rhs_evaluations);
     j.number("wall_s", r.wall_s);

@@ -37,7 +37,7 @@ constexpr std::string_view kNameRule = "[A-Za-z0-9_.-]+, not '.' or '..'";
 constexpr std::pair<std::string_view, Experiment> kExperiments[] = {
     {"open_draw", Experiment::open_draw}, {"buckling", Experiment::buckling}};
 constexpr std::pair<std::string_view, IntegratorKind> kIntegrators[] = {
-    {"richardson_euler", IntegratorKind::richardson_euler}};
+    {"richardson_euler", IntegratorKind::richardson_euler}, {"seulex", IntegratorKind::seulex}};
 constexpr std::pair<std::string_view, RampShape> kShapes[] = {
     {"step", RampShape::step}, {"linear", RampShape::linear}, {"exponential", RampShape::exponential}};
 constexpr std::pair<std::string_view, MovieFormat> kMovieFormats[] = {
@@ -625,6 +625,8 @@ void Loader::read_numerics(const Field& section) {
          }},
         {"step_safety", store(n.step_safety, above_up_to(0, 1))},
         {"extrapolations", store(n.extrapolations, 0, kMaxExtrapolations)},
+        {"rtol", store(n.rtol, strictly_between(0, 1))},
+        {"stages", store(n.stages, 2, 12)},
     });
 }
 

@@ -9,7 +9,7 @@
 namespace opendraw {
 
 enum class Experiment { open_draw, buckling };
-enum class IntegratorKind { richardson_euler };
+enum class IntegratorKind { richardson_euler, seulex };
 
 // Time envelope of a perturbation (Sec 3.3, Fig 13/15): 0 before start_s, ramps in over ramp_s,
 // stays at 1 until start_s + duration_s, ramps out over ramp_s, 0 afterwards.
@@ -85,6 +85,8 @@ struct Numerics {
     double macro_step_s = 0.0;  // 0 = chosen from the stability bound (auto)
     double step_safety = 0.8;   // fraction of the stability bound used by auto
     int extrapolations = 2;
+    double rtol = 1e-6;  // seulex: relative tolerance against a0 (positions), v2 (velocities)
+    int stages = 4;      // seulex: extrapolation stages (order)
 };
 
 struct TimeControl {

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 
+#include "integrate/linear_implicit_extrapolation.hpp"
 #include "integrate/richardson_euler.hpp"
 #include "model/initial_state.hpp"
 #include "model/model.hpp"
@@ -49,6 +51,21 @@ private:
     bool printed_ = false;
 };
 
+// Instants where an input changes abruptly: starts and ends of perturbations and their ramps.
+std::vector<double> input_breakpoints(const Scene& scene) {
+    std::vector<double> b;
+    auto add = [&](double start, double duration, double ramp) {
+        for (double x : {start, start + ramp, start + duration, start + duration + ramp})
+            if (std::isfinite(x) && x > 0.0 && x < scene.time.end_s) b.push_back(x);
+    };
+    for (const Perturbation& p : scene.perturbations) add(p.start_s, p.duration_s, p.shape == RampShape::step ? 0.0 : p.ramp_s);
+    const AirGust& g = scene.forces.air_gust;
+    if (g.speed_m_per_s > 0.0) add(g.start_s, g.duration_s, g.shape == RampShape::step ? 0.0 : g.ramp_s);
+    std::sort(b.begin(), b.end());
+    b.erase(std::unique(b.begin(), b.end()), b.end());
+    return b;
+}
+
 }  // namespace
 
 double auto_macro_step(const Scene& scene) {
@@ -67,10 +84,18 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
     const Model model = make_model(scene);
     WebState state = make_initial_state(model);
     OpenDrawSystem sys(model, state);
-    RichardsonEuler stepper(scene.numerics.extrapolations);
     RunResult result;
-    result.macro_step_s = scene.numerics.macro_step_s > 0 ? scene.numerics.macro_step_s : auto_macro_step(scene);
-    const double dt = result.macro_step_s;
+    std::unique_ptr<Stepper> stepper;
+    if (scene.numerics.integrator == IntegratorKind::richardson_euler) {
+        result.macro_step_s = scene.numerics.macro_step_s > 0 ? scene.numerics.macro_step_s : auto_macro_step(scene);
+        stepper = std::make_unique<RichardsonEuler>(scene.numerics.extrapolations, result.macro_step_s);
+    } else {
+        // First step: a tenth of the release interval a0 / v1; error control takes over from there.
+        stepper = std::make_unique<LinearImplicitExtrapolation>(scene.numerics.stages, scene.numerics.rtol,
+                                                                0.1 * model.a0 / model.v1_at(0.0));
+    }
+    const std::vector<double> breakpoints = input_breakpoints(scene);
+    std::size_t next_breakpoint = 0;
     const double end_s = scene.time.end_s;
     const double sample_s = scene.time.sample_interval_s;
     std::vector<double> profile_times = scene.outputs.profile_times_s;
@@ -166,9 +191,11 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
         if (next_profile < profile_times.size()) stop = std::min(stop, profile_times[next_profile]);
         if (frames && frame_time(next_frame) <= end_s) stop = std::min(stop, frame_time(next_frame));
         if (next_snapshot < snapshot_times.size()) stop = std::min(stop, snapshot_times[next_snapshot]);
-        const bool lands = stop - t <= dt;
-        const auto r = stepper.step(sys, t, state.y, f0, lands ? stop - t : dt);
-        const double t_next = (lands && !r.cut_at_event) ? stop : t + r.dt_taken;
+        // Steps never straddle a kink of the inputs (a perturbation switching on, off, or ending a ramp).
+        while (next_breakpoint < breakpoints.size() && breakpoints[next_breakpoint] <= t) ++next_breakpoint;
+        if (next_breakpoint < breakpoints.size()) stop = std::min(stop, breakpoints[next_breakpoint]);
+        const auto r = stepper->step(sys, t, state.y, f0, stop - t);
+        const double t_next = (!r.cut_at_event && r.dt_taken >= stop - t) ? stop : t + r.dt_taken;
         const double t_mid = 0.5 * (t + t_next);  // roll rotation by the midpoint rule
         state.roll1_angle_rad -= model.v1_at(t_mid) / model.r1 * (t_next - t);
         state.roll2_angle_rad += model.v2_at(t_mid) / model.r2 * (t_next - t);
@@ -193,7 +220,9 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
     }
     result.t_end_s = t;
     result.final_state = snap;
-    result.rhs_evaluations = stepper.rhs_evaluations() + rhs_outside;
+    result.rhs_evaluations = stepper->rhs_evaluations() + rhs_outside;
+    result.jacobian_evaluations = stepper->jacobian_evaluations();
+    result.rejected_steps = stepper->rejected_steps();
     result.wall_s = seconds_since(wall0);
     return result;
 }

@@ -19,6 +19,8 @@ struct RunResult {
     std::string message;  // for diverged: time and node
     long steps = 0;
     long rhs_evaluations = 0;
+    long jacobian_evaluations = 0;
+    long rejected_steps = 0;
     double macro_step_s = 0;
     double wall_s = 0;
     Snapshot final_state;

@@ -1,0 +1,87 @@
+#include "integrate/banded.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace opendraw {
+
+void BandMatrix::resize(int n, int lower, int upper) {
+    n_ = n, ml_ = lower, mu_ = upper, w_ = lower + upper + 1;
+    a_.assign(static_cast<std::size_t>(n) * w_, 0.0);
+}
+
+void BandMatrix::set_zero() { std::fill(a_.begin(), a_.end(), 0.0); }
+
+void BandMatrix::assign_identity_minus(double c, const BandMatrix& J) {
+    if (J.n_ != n_ || J.ml_ != ml_ || J.mu_ != mu_) resize(J.n_, J.ml_, J.mu_);
+    for (std::size_t k = 0; k < a_.size(); ++k) a_[k] = -c * J.a_[k];
+    for (int i = 0; i < n_; ++i) at(i, i) += 1.0;
+}
+
+bool BandMatrix::factor() {
+    // Row i keeps A(i, j) at a_[i * w + j - i + ml]: moving one row down and one column right
+    // is the same offset, so the elimination runs on contiguous slices.
+    for (int k = 0; k < n_; ++k) {
+        double* rk = &a_[static_cast<std::size_t>(k) * w_ + ml_];  // rk[d] = A(k, k + d)
+        const double pivot = rk[0];
+        double row = 0.0;
+        for (int d = -std::min(k, ml_); d <= std::min(n_ - 1 - k, mu_); ++d) row = std::max(row, std::abs(rk[d]));
+        if (!(std::abs(pivot) > 1e-12 * row)) return false;
+        const int last_row = std::min(n_ - 1, k + ml_), span = std::min(n_ - 1 - k, mu_);
+        for (int i = k + 1; i <= last_row; ++i) {
+            double* ri = &a_[static_cast<std::size_t>(i) * w_ + ml_ + (k - i)];  // ri[d] = A(i, k + d)
+            const double l = ri[0] / pivot;
+            ri[0] = l;
+            if (l == 0.0) continue;
+            for (int d = 1; d <= span; ++d) ri[d] -= l * rk[d];
+        }
+    }
+    return true;
+}
+
+void BandMatrix::solve(double* b) const {
+    for (int i = 0; i < n_; ++i) {
+        const double* ri = &a_[static_cast<std::size_t>(i) * w_ + ml_];
+        double s = b[i];
+        for (int d = -std::min(i, ml_); d < 0; ++d) s -= ri[d] * b[i + d];
+        b[i] = s;
+    }
+    for (int i = n_ - 1; i >= 0; --i) {
+        const double* ri = &a_[static_cast<std::size_t>(i) * w_ + ml_];
+        double s = b[i];
+        const int span = std::min(n_ - 1 - i, mu_);
+        for (int d = 1; d <= span; ++d) s -= ri[d] * b[i + d];
+        b[i] = s / ri[0];
+    }
+}
+
+int banded_fd_jacobian(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0,
+                       const BandStructure& band, const Eigen::VectorXd& scales, BandMatrix& J,
+                       Eigen::VectorXd& work_y, Eigen::VectorXd& work_f) {
+    const int n = static_cast<int>(band.order.size());
+    const int colors = band.lower + band.upper + 1;
+    if (J.size() != n || J.lower() != band.lower || J.upper() != band.upper) J.resize(n, band.lower, band.upper);
+    J.set_zero();
+    std::vector<double> delta(n);
+    int calls = 0;
+    for (int c = 0; c < std::min(colors, n); ++c) {
+        work_y = y;
+        for (int b = c; b < n; b += colors) {
+            const int j = band.order[b];
+            // sqrt(eps) of the component's natural size: truncation and rounding balanced.
+            delta[b] = 1.5e-8 * std::max(std::abs(y[j]), scales[j]);
+            work_y[j] += delta[b];
+        }
+        sys.derivative(t, work_y, work_f);
+        ++calls;
+        for (int b = c; b < n; b += colors) {
+            for (int r = std::max(0, b - band.upper); r <= std::min(n - 1, b + band.lower); ++r) {
+                const int i = band.order[r];
+                J.at(r, b) = (work_f[i] - f0[i]) / delta[b];
+            }
+        }
+    }
+    return calls;
+}
+
+}  // namespace opendraw

@@ -1,0 +1,115 @@
+#include "integrate/linear_implicit_extrapolation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace opendraw {
+
+LinearImplicitExtrapolation::LinearImplicitExtrapolation(int stages, double rtol, double first_step_s)
+    : k_(stages), rtol_(rtol), h_next_(first_step_s), T_(stages) {}
+
+bool LinearImplicitExtrapolation::sequence(OdeSystem& sys, double t, const Eigen::VectorXd& y,
+                                           const Eigen::VectorXd& f0, double H, int n, Eigen::VectorXd& out) {
+    const double h = H / n;
+    M_.assign_identity_minus(h, J_);
+    if (!M_.factor()) return false;
+    const int dim = static_cast<int>(band_.order.size());
+    out = y;
+    for (int m = 0; m < n; ++m) {
+        const Eigen::VectorXd* f = &f0;
+        if (m > 0) {
+            sys.derivative(t + m * h, out, f_);
+            ++rhs_;
+            f = &f_;
+        }
+        // (I - h J) (y_{m+1} - y_m) = h f(t_m, y_m)
+        for (int b = 0; b < dim; ++b) rhs_banded_[b] = h * (*f)[band_.order[b]];
+        M_.solve(rhs_banded_.data());
+        for (int b = 0; b < dim; ++b) out[band_.order[b]] += rhs_banded_[b];
+    }
+    return out.allFinite();
+}
+
+double LinearImplicitExtrapolation::locate_event(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0,
+                                                 const Eigen::VectorXd& f0, const Eigen::VectorXd& y1,
+                                                 const Eigen::VectorXd& f1, Eigen::VectorXd& y_at) {
+    auto hermite = [&](double s) {
+        const double s2 = s * s, s3 = s2 * s;
+        y_at = (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * H * f0 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * H * f1;
+    };
+    auto margin = [&](double s) {
+        hermite(s);
+        sys.derivative(t + s * H, y_at, work_f_);
+        ++rhs_;
+        return sys.event_margin();
+    };
+    // Illinois (regula falsi with halving of the stale end) on the event margin over s in [0, 1].
+    double a = 0.0, b = 1.0;
+    double ga = margin(0.0), gb = margin(1.0);
+    if (!(ga < 0.0) || !(gb > 0.0)) return 1.0;  // not bracketed: take the step end as it is
+    int side = 0;
+    for (int it = 0; it < 60 && (b - a) * H > 1e-12; ++it) {
+        const double s = (a * gb - b * ga) / (gb - ga);
+        const double gs = margin(s);
+        if (gs > 0.0) {
+            b = s, gb = gs;
+            if (side == -1) ga *= 0.5;
+            side = -1;
+        } else {
+            a = s, ga = gs;
+            if (side == 1) gb *= 0.5;
+            side = 1;
+        }
+    }
+    hermite(b);  // the first state past the crossing: the event applies there
+    return b;
+}
+
+Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eigen::VectorXd& y,
+                                                  const Eigen::VectorXd& f0, double dt_max) {
+    band_ = sys.band_structure();
+    if (band_.order.empty()) throw std::logic_error("linear implicit extrapolation needs a banded system");
+    rhs_banded_.resize(static_cast<int>(band_.order.size()));
+    scales_ = sys.state_scales(y);
+    jacobians_ += 1;
+    rhs_ += banded_fd_jacobian(sys, t, y, f0, band_, scales_, J_, work_y_, work_f_);
+
+    double H = std::min(h_next_, dt_max);
+    for (;;) {
+        bool ok = true;
+        for (int j = 0; j < k_ && ok; ++j) ok = sequence(sys, t, y, f0, H, j + 1, T_[j]);
+        double err = 1e300;
+        if (ok) {
+            // Aitken-Neville for an error expansion in powers of h: T_{j,l+1} = T_{j,l} + (T_{j,l} - T_{j-1,l}) / (n_j / n_{j-l} - 1)
+            for (int l = 1; l < k_; ++l)
+                for (int j = k_ - 1; j >= l; --j)
+                    T_[j] += (T_[j] - T_[j - 1]) / (static_cast<double>(j + 1) / (j + 1 - l) - 1.0);
+            // T_[k-1] is now T_{k,k}; T_[k-2] holds T_{k-1,k-1}, the lower-order companion.
+            err = 0.0;
+            for (int i = 0; i < y.size(); ++i) {
+                const double sc = rtol_ * scales_[i];
+                err = std::max(err, std::abs(T_[k_ - 1][i] - T_[k_ - 2][i]) / sc);
+            }
+        }
+        if (ok && err <= 1.0) {
+            const double grow = err > 0 ? 0.9 * std::pow(err, -1.0 / k_) : 4.0;
+            const bool limited = H >= dt_max;
+            h_next_ = limited ? std::max(h_next_, H * std::min(4.0, std::max(0.2, grow))) : H * std::min(4.0, std::max(0.2, grow));
+            sys.derivative(t + H, T_[k_ - 1], f1_);
+            ++rhs_;
+            if (sys.event_pending()) {
+                const double s = locate_event(sys, t, H, y, f0, T_[k_ - 1], f1_, interp_);
+                y = interp_;
+                return {s * H, true};
+            }
+            y = T_[k_ - 1];
+            return {H, false};
+        }
+        ++rejected_;
+        H *= ok ? std::max(0.2, 0.9 * std::pow(err, -1.0 / k_)) : 0.25;
+        if (H < 1e-14) throw std::runtime_error("linear implicit extrapolation: step size underflow");
+    }
+}
+
+}  // namespace opendraw

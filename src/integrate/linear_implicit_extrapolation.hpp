@@ -1,0 +1,42 @@
+// Linearly implicit Euler with extrapolation (Deuflhard; Hairer & Wanner's SEULEX, fixed order):
+// stiff damping and bond forces are treated through the banded Jacobian, so the step is set by
+// accuracy (rtol) instead of the explicit stability limit a0^2 / (2 nu). Events are located on
+// the step's cubic Hermite interpolant by the Illinois method and the step is cut there.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "integrate/banded.hpp"
+#include "integrate/stepper.hpp"
+
+namespace opendraw {
+
+class LinearImplicitExtrapolation final : public Stepper {
+public:
+    // stages k: sequence n_j = 1, 2, ..., k (order k); rtol against the system's state scales.
+    LinearImplicitExtrapolation(int stages, double rtol, double first_step_s);
+
+    Result step(OdeSystem& sys, double t, Eigen::VectorXd& y, const Eigen::VectorXd& f0, double dt_max) override;
+    long rhs_evaluations() const override { return rhs_; }
+    long jacobian_evaluations() const override { return jacobians_; }
+    long rejected_steps() const override { return rejected_; }
+
+private:
+    // Linearly implicit Euler with n substeps over H from (t, y), result in out.
+    bool sequence(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0, double H, int n,
+                  Eigen::VectorXd& out);
+    double locate_event(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0, const Eigen::VectorXd& f0,
+                        const Eigen::VectorXd& y1, const Eigen::VectorXd& f1, Eigen::VectorXd& y_at);
+
+    int k_;
+    double rtol_;
+    double h_next_;
+    long rhs_ = 0, jacobians_ = 0, rejected_ = 0;
+    BandStructure band_;
+    BandMatrix J_, M_;
+    std::vector<Eigen::VectorXd> T_;
+    Eigen::VectorXd f_, rhs_banded_, work_y_, work_f_, f1_, scales_, interp_;
+};
+
+}  // namespace opendraw
