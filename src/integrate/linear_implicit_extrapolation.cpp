@@ -23,8 +23,13 @@ bool LinearImplicitExtrapolation::sequence(OdeSystem& sys, double t, const Eigen
             ++rhs_;
             f = &f_;
         }
-        // (I - h J) (y_{m+1} - y_m) = h f(t_m, y_m)
-        for (int b = 0; b < dim; ++b) rhs_banded_[b] = h * (*f)[band_.order[b]];
+        // (I - h J) (y_{m+1} - y_m) = h f(t_m, y_m) + h^2 df/dt: the linearly implicit Euler of
+        // the system with time as a state, which keeps the extrapolation's error expansion
+        // for time-dependent inputs (a W-method would lose it on stiff components).
+        for (int b = 0; b < dim; ++b) {
+            const int i = band_.order[b];
+            rhs_banded_[b] = h * (*f)[i] + h * h * f_t_[i];
+        }
         M_.solve(rhs_banded_.data());
         for (int b = 0; b < dim; ++b) out[band_.order[b]] += rhs_banded_[b];
     }
@@ -74,6 +79,11 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
     scales_ = sys.state_scales(y);
     jacobians_ += 1;
     rhs_ += banded_fd_jacobian(sys, t, y, f0, band_, scales_, J_, work_y_, work_f_);
+    // df/dt by a forward difference over a step-relative interval.
+    const double dt_probe = 1e-7 * std::max(h_next_, 1e-12) + 1e-15;
+    sys.derivative(t + dt_probe, y, f_t_);
+    ++rhs_;
+    f_t_ = (f_t_ - f0) / dt_probe;
 
     double H = std::min(h_next_, dt_max);
     for (;;) {

@@ -36,7 +36,7 @@ private:
     BandStructure band_;
     BandMatrix J_, M_;
     std::vector<Eigen::VectorXd> T_;
-    Eigen::VectorXd f_, rhs_banded_, work_y_, work_f_, f1_, scales_, interp_;
+    Eigen::VectorXd f_, f_t_, rhs_banded_, work_y_, work_f_, f1_, scales_, interp_;
 };
 
 }  // namespace opendraw
