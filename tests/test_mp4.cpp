@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -155,8 +156,39 @@ TEST_F(Mp4Test, ColoursSurviveWithTheBt709Matrix) {
     EXPECT_GT(max_block_error(decode_frame_rgb(movie_.string(), 20, SWS_CS_ITU601), kGreen), 15);
 }
 
+// While alive, allocations come from recycled memory full of junk, as in a process that has been
+// running a while: fresh pages are zero and hide reads of uninitialised memory. glibc specific:
+// freeing a 4 MiB mapping lifts the mmap threshold above the encoder's buffers (so they come from
+// the heap and are recycled), and the fence keeps the freed junk from merging into the top of the
+// heap and being trimmed away.
+class DirtyHeap {
+public:
+    DirtyHeap() {
+        std::free(junk(std::size_t{4} << 20));
+        std::vector<void*> blocks;
+        for (int i = 0; i < 24; ++i) blocks.push_back(junk(std::size_t{1} << 20));
+        fence_ = junk(64);
+        for (void* p : blocks) std::free(p);
+    }
+    ~DirtyHeap() { std::free(fence_); }
+    DirtyHeap(const DirtyHeap&) = delete;
+    DirtyHeap& operator=(const DirtyHeap&) = delete;
+
+private:
+    static void* junk(std::size_t size) {
+        void* p = std::malloc(size);
+        std::memset(p, 0xA5, size);
+        asm volatile("" : : "r"(p) : "memory");  // the compiler must not drop the unused block
+        return p;
+    }
+    void* fence_ = nullptr;
+};
+
+// x264's AVX-512 MB-tree code reads uninitialised memory (see mp4.cpp). Without DirtyHeap this only
+// failed when other suites had dirtied the heap first (--gtest_filter='ImageDiff*:Mp4.*').
 TEST(Mp4, SameInputGivesIdenticalBytes) {
     const auto dir = opendraw::testing::scratch_dir("mp4_det");
+    const DirtyHeap dirty;  // the first encoder gets the junk, the second what the first left behind
     encode(dir / "a.mp4", 12);
     encode(dir / "b.mp4", 12);
     EXPECT_EQ(read_bytes(dir / "a.mp4"), read_bytes(dir / "b.mp4"));

@@ -1,10 +1,13 @@
 #include "encode/mp4.hpp"
 
+#include <cstring>
 #include <stdexcept>
 
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libavutil/cpu.h>
+#include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
 }
@@ -48,7 +51,8 @@ struct Mp4Writer::Impl {
     std::unique_ptr<AVFormatContext, OutputContextDeleter> format;
     std::unique_ptr<AVCodecContext, CodecContextDeleter> encoder;
     std::unique_ptr<SwsContext, SwsDeleter> sws;
-    std::unique_ptr<AVFrame, FrameDeleter> frame;
+    std::unique_ptr<AVFrame, FrameDeleter> rgb;    // padded copy of the caller's picture, fed to sws_scale
+    std::unique_ptr<AVFrame, FrameDeleter> frame;  // yuv420p, fed to the encoder
     std::unique_ptr<AVPacket, PacketDeleter> packet;
     AVStream* stream = nullptr;  // owned by `format`
     long frames = 0;
@@ -124,6 +128,17 @@ Mp4Writer::Mp4Writer(const std::filesystem::path& path, const Mp4Settings& setti
     if (format->oformat->flags & AVFMT_GLOBALHEADER) enc->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     m.check(av_opt_set(enc->priv_data, "preset", settings.preset.c_str(), 0), "setting preset " + settings.preset);
     m.check(av_opt_set_double(enc->priv_data, "crf", settings.crf, 0), "setting crf " + std::to_string(settings.crf));
+    // Reproducible bytes: x264's AVX-512 MB-tree kernels (x264 0.164 mbtree_propagate_cost and
+    // mbtree_propagate_list, mc-a2.asm) take a macroblock row 16 and 8 at a time with no tail mask,
+    // and the lanes past the row end come from lookahead buffers x264 never initialises (the
+    // propagate costs of non-reference B-frames beyond the first row, the padding after the last
+    // row). When the width in macroblocks is not a multiple of 8 (320 px = 20 MBs) those lanes are
+    // scattered into the reference frames' costs, so stale heap bytes steer the rate control and
+    // the same frames encode differently depending on what the process allocated before. The SSE
+    // and AVX2 versions ignore the tail lanes, so on AVX-512 machines x264 is capped at AVX2 (every
+    // AVX-512 CPU also has what x264's "AVX2" level needs: AVX2, FMA3, BMI1/2, LZCNT).
+    if (av_get_cpu_flags() & AV_CPU_FLAG_AVX512)
+        m.check(av_opt_set(enc->priv_data, "x264-params", "asm=AVX2", 0), "limiting libx264 to AVX2");
     // An unknown preset only surfaces here; the file is not created yet.
     m.check(avcodec_open2(enc, codec, nullptr), "opening libx264 (preset " + settings.preset + ")");
     m.check(avcodec_parameters_from_context(m.stream->codecpar, enc), "copying the stream parameters");
@@ -138,13 +153,25 @@ Mp4Writer::Mp4Writer(const std::filesystem::path& path, const Mp4Settings& setti
     if (sws_setColorspaceDetails(m.sws.get(), bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16) < 0)
         m.fail("setting BT.709 conversion", AVERROR(ENOSYS));
 
+    m.rgb.reset(av_frame_alloc());
     m.frame.reset(av_frame_alloc());
     m.packet.reset(av_packet_alloc());
-    if (!m.frame || !m.packet) m.fail("allocating frame and packet", AVERROR(ENOMEM));
+    if (!m.rgb || !m.frame || !m.packet) m.fail("allocating frames and packet", AVERROR(ENOMEM));
+    // sws_scale's SIMD input converters read up to 16 bytes at a time and run past the end of an
+    // unpadded picture (valgrind: 4 bytes past Image::rgb for 320x180), so the converter reads an
+    // FFmpeg-allocated copy with aligned rows and padding instead of the caller's buffer. Both
+    // buffers are zeroed once so that no byte anyone reads beyond the picture is uninitialised.
+    m.rgb->format = AV_PIX_FMT_RGB24;
+    m.rgb->width = settings.width;
+    m.rgb->height = settings.height;
+    m.check(av_frame_get_buffer(m.rgb.get(), 0), "allocating the RGB frame buffer");
     m.frame->format = enc->pix_fmt;
     m.frame->width = enc->width;
     m.frame->height = enc->height;
     m.check(av_frame_get_buffer(m.frame.get(), 0), "allocating the frame buffer");
+    for (AVFrame* f : {m.rgb.get(), m.frame.get()})
+        for (AVBufferRef* buf : f->buf)
+            if (buf) std::memset(buf->data, 0, buf->size);
 
     m.check(avio_open(&format->pb, url.c_str(), AVIO_FLAG_WRITE), "opening the file");
     AVDictionary* options = nullptr;
@@ -166,9 +193,9 @@ void Mp4Writer::add_frame(const Image& image) {
                                     "x" + std::to_string(m.settings.height));
     // The encoder may still reference the previous picture's buffer.
     m.check(av_frame_make_writable(m.frame.get()), "preparing the frame");
-    const std::uint8_t* src[1] = {image.rgb.data()};
-    const int src_stride[1] = {3 * image.width};
-    sws_scale(m.sws.get(), src, src_stride, 0, image.height, m.frame->data, m.frame->linesize);
+    av_image_copy_plane(m.rgb->data[0], m.rgb->linesize[0], image.rgb.data(), 3 * image.width, 3 * image.width,
+                        image.height);
+    sws_scale(m.sws.get(), m.rgb->data, m.rgb->linesize, 0, image.height, m.frame->data, m.frame->linesize);
     m.frame->pts = m.frames;
     m.check(avcodec_send_frame(m.encoder.get(), m.frame.get()), "encoding frame " + std::to_string(m.frames));
     m.write_packets();

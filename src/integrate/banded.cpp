@@ -18,6 +18,21 @@ void BandMatrix::assign_identity_minus(double c, const BandMatrix& J) {
     for (int i = 0; i < n_; ++i) at(i, i) += 1.0;
 }
 
+void BandMatrix::assign_identity_minus(double a, const BandMatrix& A, double b, const BandMatrix& B) {
+    if (A.n_ != n_ || A.ml_ != ml_ || A.mu_ != mu_) resize(A.n_, A.ml_, A.mu_);
+    for (std::size_t k = 0; k < a_.size(); ++k) a_[k] = -a * A.a_[k] - b * B.a_[k];
+    for (int i = 0; i < n_; ++i) at(i, i) += 1.0;
+}
+
+void BandMatrix::multiply_add(double alpha, const double* x, double* y) const {
+    for (int i = 0; i < n_; ++i) {
+        const double* ri = &a_[static_cast<std::size_t>(i) * w_ + ml_];
+        double s = 0.0;
+        for (int d = -std::min(i, ml_); d <= std::min(n_ - 1 - i, mu_); ++d) s += ri[d] * x[i + d];
+        y[i] += alpha * s;
+    }
+}
+
 bool BandMatrix::factor() {
     // Row i keeps A(i, j) at a_[i * w + j - i + ml]: moving one row down and one column right
     // is the same offset, so the elimination runs on contiguous slices.
@@ -80,6 +95,45 @@ int banded_fd_jacobian(OdeSystem& sys, double t, const Eigen::VectorXd& y, const
                 J.at(r, b) = (work_f[i] - f0[i]) / delta[b];
             }
         }
+    }
+    return calls;
+}
+
+int second_order_fd_jacobian(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0,
+                             const SecondOrderStructure& s, const Eigen::VectorXd& scales, BandMatrix& K,
+                             BandMatrix& C, std::vector<Eigen::VectorXd>& other_columns, Eigen::VectorXd& work_y,
+                             Eigen::VectorXd& work_f) {
+    const int n = static_cast<int>(s.v.size());
+    const int colors = s.lower + s.upper + 1;
+    int calls = 0;
+    std::vector<double> delta(n);
+    for (auto [block, columns] : {std::pair<BandMatrix*, const std::vector<int>*>{&K, &s.q}, {&C, &s.v}}) {
+        if (block->size() != n || block->lower() != s.lower || block->upper() != s.upper) block->resize(n, s.lower, s.upper);
+        block->set_zero();
+        for (int c = 0; c < std::min(colors, n); ++c) {
+            work_y = y;
+            for (int b = c; b < n; b += colors) {
+                const int j = (*columns)[b];
+                delta[b] = 1.5e-8 * std::max(std::abs(y[j]), scales[j]);
+                work_y[j] += delta[b];
+            }
+            sys.derivative(t, work_y, work_f);
+            ++calls;
+            for (int b = c; b < n; b += colors)
+                for (int r = std::max(0, b - s.upper); r <= std::min(n - 1, b + s.lower); ++r)
+                    block->at(r, b) = (work_f[s.v[r]] - f0[s.v[r]]) / delta[b];
+        }
+    }
+    other_columns.resize(s.other.size());
+    for (std::size_t o = 0; o < s.other.size(); ++o) {
+        const int j = s.other[o];
+        work_y = y;
+        const double d = 1.5e-8 * std::max(std::abs(y[j]), scales[j]);
+        work_y[j] += d;
+        sys.derivative(t, work_y, work_f);
+        ++calls;
+        other_columns[o].resize(n);
+        for (int r = 0; r < n; ++r) other_columns[o][r] = (work_f[s.v[r]] - f0[s.v[r]]) / d;
     }
     return calls;
 }

@@ -20,6 +20,10 @@ public:
     void set_zero();
     // this = I - c * J (same band).
     void assign_identity_minus(double c, const BandMatrix& J);
+    // this = I - a * A - b * B (A and B of the same band).
+    void assign_identity_minus(double a, const BandMatrix& A, double b, const BandMatrix& B);
+    // y += alpha * this * x
+    void multiply_add(double alpha, const double* x, double* y) const;
     // In-place LU without pivoting (I - hJ of a dissipative mechanical system keeps its pivots
     // away from zero); false if a pivot falls below 1e-12 of its row's size.
     bool factor();
@@ -36,5 +40,13 @@ private:
 int banded_fd_jacobian(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0,
                        const BandStructure& band, const Eigen::VectorXd& scales, BandMatrix& J,
                        Eigen::VectorXd& work_y, Eigen::VectorXd& work_f);
+
+// Forward-difference blocks of a second-order system at (t, y): K = d(v')/dq, C = d(v')/dv in
+// the structure's order, and one column d(v')/d(other_j) per other component. Returns the
+// number of derivative calls: 2 (lower + upper + 1) + others.
+int second_order_fd_jacobian(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0,
+                             const SecondOrderStructure& s, const Eigen::VectorXd& scales, BandMatrix& K,
+                             BandMatrix& C, std::vector<Eigen::VectorXd>& other_columns, Eigen::VectorXd& work_y,
+                             Eigen::VectorXd& work_f);
 
 }  // namespace opendraw

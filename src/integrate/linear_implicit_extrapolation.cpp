@@ -9,12 +9,36 @@ namespace opendraw {
 LinearImplicitExtrapolation::LinearImplicitExtrapolation(int stages, double rtol, double first_step_s)
     : k_(stages), rtol_(rtol), h_next_(first_step_s), T_(stages) {}
 
+void LinearImplicitExtrapolation::solve_step(double h, Eigen::VectorXd& r) {
+    if (second_.empty()) {
+        const int dim = static_cast<int>(band_.order.size());
+        for (int b = 0; b < dim; ++b) rhs_banded_[b] = r[band_.order[b]];
+        M_.solve(rhs_banded_.data());
+        for (int b = 0; b < dim; ++b) r[band_.order[b]] = rhs_banded_[b];
+        return;
+    }
+    // With J = [[0, I, 0], [K, C, D], [0, 0, 0]] for (q, v, other):
+    //   d_other = r_other,  (I - h C - h^2 K) d_v = r_v + h K r_q + h D r_other,  d_q = r_q + h d_v.
+    const int n = static_cast<int>(second_.v.size());
+    for (int b = 0; b < n; ++b) {
+        rhs_v_[b] = r[second_.v[b]];
+        rhs_banded_[b] = r[second_.q[b]];
+    }
+    K_.multiply_add(h, rhs_banded_.data(), rhs_v_.data());
+    for (std::size_t o = 0; o < second_.other.size(); ++o) rhs_v_ += (h * r[second_.other[o]]) * other_columns_[o];
+    M_.solve(rhs_v_.data());
+    for (int b = 0; b < n; ++b) {
+        r[second_.v[b]] = rhs_v_[b];
+        r[second_.q[b]] = rhs_banded_[b] + h * rhs_v_[b];
+    }
+}
+
 bool LinearImplicitExtrapolation::sequence(OdeSystem& sys, double t, const Eigen::VectorXd& y,
                                            const Eigen::VectorXd& f0, double H, int n, Eigen::VectorXd& out) {
     const double h = H / n;
-    M_.assign_identity_minus(h, J_);
+    if (second_.empty()) M_.assign_identity_minus(h, J_);
+    else M_.assign_identity_minus(h, C_, h * h, K_);
     if (!M_.factor()) return false;
-    const int dim = static_cast<int>(band_.order.size());
     out = y;
     for (int m = 0; m < n; ++m) {
         const Eigen::VectorXd* f = &f0;
@@ -26,12 +50,9 @@ bool LinearImplicitExtrapolation::sequence(OdeSystem& sys, double t, const Eigen
         // (I - h J) (y_{m+1} - y_m) = h f(t_m, y_m) + h^2 df/dt: the linearly implicit Euler of
         // the system with time as a state, which keeps the extrapolation's error expansion
         // for time-dependent inputs (a W-method would lose it on stiff components).
-        for (int b = 0; b < dim; ++b) {
-            const int i = band_.order[b];
-            rhs_banded_[b] = h * (*f)[i] + h * h * f_t_[i];
-        }
-        M_.solve(rhs_banded_.data());
-        for (int b = 0; b < dim; ++b) out[band_.order[b]] += rhs_banded_[b];
+        delta_ = h * (*f) + (h * h) * f_t_;
+        solve_step(h, delta_);
+        out += delta_;
     }
     return out.allFinite();
 }
@@ -73,12 +94,19 @@ double LinearImplicitExtrapolation::locate_event(OdeSystem& sys, double t, doubl
 
 Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eigen::VectorXd& y,
                                                   const Eigen::VectorXd& f0, double dt_max) {
-    band_ = sys.band_structure();
-    if (band_.order.empty()) throw std::logic_error("linear implicit extrapolation needs a banded system");
-    rhs_banded_.resize(static_cast<int>(band_.order.size()));
     scales_ = sys.state_scales(y);
     jacobians_ += 1;
-    rhs_ += banded_fd_jacobian(sys, t, y, f0, band_, scales_, J_, work_y_, work_f_);
+    second_ = sys.second_order_structure();
+    if (!second_.empty()) {
+        rhs_banded_.resize(static_cast<int>(second_.v.size()));
+        rhs_v_.resize(static_cast<int>(second_.v.size()));
+        rhs_ += second_order_fd_jacobian(sys, t, y, f0, second_, scales_, K_, C_, other_columns_, work_y_, work_f_);
+    } else {
+        band_ = sys.band_structure();
+        if (band_.order.empty()) throw std::logic_error("linear implicit extrapolation needs a banded system");
+        rhs_banded_.resize(static_cast<int>(band_.order.size()));
+        rhs_ += banded_fd_jacobian(sys, t, y, f0, band_, scales_, J_, work_y_, work_f_);
+    }
     // df/dt by a forward difference over a step-relative interval.
     const double dt_probe = 1e-7 * std::max(h_next_, 1e-12) + 1e-15;
     sys.derivative(t + dt_probe, y, f_t_);

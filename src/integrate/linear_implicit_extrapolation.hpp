@@ -26,6 +26,8 @@ private:
     // Linearly implicit Euler with n substeps over H from (t, y), result in out.
     bool sequence(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0, double H, int n,
                   Eigen::VectorXd& out);
+    // One linear solve (I - h J) delta = r, in place on r (state order).
+    void solve_step(double h, Eigen::VectorXd& r);
     double locate_event(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0, const Eigen::VectorXd& f0,
                         const Eigen::VectorXd& y1, const Eigen::VectorXd& f1, Eigen::VectorXd& y_at);
 
@@ -33,10 +35,15 @@ private:
     double rtol_;
     double h_next_;
     long rhs_ = 0, jacobians_ = 0, rejected_ = 0;
+    // Full banded form, or the reduced form of a second-order system (solve for v only).
     BandStructure band_;
     BandMatrix J_, M_;
+    SecondOrderStructure second_;
+    BandMatrix K_, C_;
+    std::vector<Eigen::VectorXd> other_columns_;
+    Eigen::VectorXd rhs_v_;
     std::vector<Eigen::VectorXd> T_;
-    Eigen::VectorXd f_, f_t_, rhs_banded_, work_y_, work_f_, f1_, scales_, interp_;
+    Eigen::VectorXd f_, f_t_, delta_, rhs_banded_, work_y_, work_f_, f1_, scales_, interp_;
 };
 
 }  // namespace opendraw

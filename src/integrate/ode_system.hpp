@@ -15,6 +15,15 @@ struct BandStructure {
     int lower = 0, upper = 0;
 };
 
+// A mechanical system's shape: q[i]' = v[i] exactly, the other components' derivatives do not
+// depend on the state, and in the given order d(v')/dq and d(v')/dv are banded. Implicit steppers
+// then eliminate q and solve for v alone: half the unknowns, half the bandwidth.
+struct SecondOrderStructure {
+    std::vector<int> q, v, other;
+    int lower = 0, upper = 0;
+    bool empty() const { return q.empty(); }
+};
+
 class OdeSystem {
 public:
     virtual ~OdeSystem() = default;
@@ -25,6 +34,7 @@ public:
     // Continuous form of the same test for root finding: > 0 exactly when event_pending().
     virtual double event_margin() const { return -1.0; }
     virtual BandStructure band_structure() const { return {}; }
+    virtual SecondOrderStructure second_order_structure() const { return {}; }
     // Natural size of each state component (the error a relative tolerance is measured against).
     virtual Eigen::VectorXd state_scales(const Eigen::VectorXd& y) const { return Eigen::VectorXd::Ones(y.size()); }
 };

@@ -188,6 +188,21 @@ BandStructure OpenDrawSystem::band_structure() const {
     return b;
 }
 
+SecondOrderStructure OpenDrawSystem::second_order_structure() const {
+    // q = (x_1, y_1, x_2, y_2, ...), v likewise; a node's acceleration depends on the nodes two
+    // either side: 5 places in this order. The roll angles move at the roll speeds (state-free).
+    const int k = n_ - 2;
+    const PackedLayout lay{k};
+    SecondOrderStructure s;
+    for (int i = 0; i < k; ++i) {
+        s.q.push_back(lay.x() + i), s.q.push_back(lay.y() + i);
+        s.v.push_back(lay.vx() + i), s.v.push_back(lay.vy() + i);
+    }
+    s.other = {kPhi0, kPsiEnd};
+    s.lower = s.upper = 5;
+    return s;
+}
+
 Eigen::VectorXd OpenDrawSystem::state_scales(const Eigen::VectorXd& y) const {
     // A relative tolerance then means: positions to rtol * a0 (i.e. strain to rtol), velocities
     // to rtol * v2, roll angles to the angle of rtol * a0 of arc.

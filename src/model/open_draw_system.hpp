@@ -37,6 +37,7 @@ public:
     bool event_pending() const override { return probe_.any_event(); }
     double event_margin() const override;
     BandStructure band_structure() const override;
+    SecondOrderStructure second_order_structure() const override;
     Eigen::VectorXd state_scales(const Eigen::VectorXd& y) const override;
 
     // Recompute per-node and per-bond coefficients after the node count or material changed.
