@@ -65,4 +65,27 @@ endif()
 # Benchmarks: built on request (`cmake --build build --target bench`), never run by ctest.
 add_executable(bench_render_pipeline EXCLUDE_FROM_ALL bench/render_pipeline.cpp)
 target_link_libraries(bench_render_pipeline PRIVATE opendraw_core)
-add_custom_target(bench DEPENDS bench_render_pipeline)
+# The work-precision benchmark draws its plot with Cairo (Debian: libcairo2-dev).
+pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
+set(OPENDRAW_BENCHES bench_render_pipeline)
+if(CAIRO_FOUND)
+  add_executable(bench_work_precision EXCLUDE_FROM_ALL bench/work_precision.cpp)
+  target_include_directories(bench_work_precision PRIVATE ${CMAKE_SOURCE_DIR}/bench)
+  target_link_libraries(bench_work_precision PRIVATE opendraw_core PkgConfig::CAIRO)
+  list(APPEND OPENDRAW_BENCHES bench_work_precision)
+  # Library peers for the work-precision comparison (Debian: libboost-dev, libsundials-dev).
+  # The main build never needs them.
+  option(OPENDRAW_PEERS "Build the work-precision benchmark with Boost odeint and SUNDIALS CVODE peers" OFF)
+  if(OPENDRAW_PEERS)
+    find_package(Boost 1.74 REQUIRED)
+    find_library(SUNDIALS_CVODE sundials_cvode REQUIRED)
+    find_library(SUNDIALS_NVECSERIAL sundials_nvecserial REQUIRED)
+    find_library(SUNDIALS_SUNMATRIXBAND sundials_sunmatrixband REQUIRED)
+    find_library(SUNDIALS_SUNLINSOLBAND sundials_sunlinsolband REQUIRED)
+    target_sources(bench_work_precision PRIVATE bench/peers.cpp)
+    target_compile_definitions(bench_work_precision PRIVATE OPENDRAW_HAVE_PEERS NDEBUG BOOST_UBLAS_NDEBUG)
+    target_link_libraries(bench_work_precision PRIVATE Boost::headers ${SUNDIALS_CVODE} ${SUNDIALS_NVECSERIAL}
+                          ${SUNDIALS_SUNMATRIXBAND} ${SUNDIALS_SUNLINSOLBAND})
+  endif()
+endif()
+add_custom_target(bench DEPENDS ${OPENDRAW_BENCHES})

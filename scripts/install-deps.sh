@@ -5,6 +5,11 @@ set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libyaml-cpp-dev
           libgtest-dev libgmock-dev libpng-dev libosmesa6-dev libglm-dev libavcodec-dev
           libavformat-dev libavutil-dev libswscale-dev libfreetype-dev fonts-dejavu-core ffmpeg)
+# `--bench` adds what the benchmarks need beyond the main build: Cairo for the work-precision
+# plot, Boost odeint and SUNDIALS CVODE for the library peers.
+if [ "${1:-}" = "--bench" ]; then
+  packages+=(libcairo2-dev libboost-dev libsundials-dev)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -124,11 +124,14 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
                 for (int j = k_ - 1; j >= l; --j)
                     T_[j] += (T_[j] - T_[j - 1]) / (static_cast<double>(j + 1) / (j + 1 - l) - 1.0);
             // T_[k-1] is now T_{k,k}; T_[k-2] holds T_{k-1,k-1}, the lower-order companion.
+            // Root-mean-square of the scaled error, as in Hairer's and SUNDIALS' codes: a transient
+            // at one node after a release is measured against the whole web, not alone.
             err = 0.0;
             for (int i = 0; i < y.size(); ++i) {
-                const double sc = rtol_ * scales_[i];
-                err = std::max(err, std::abs(T_[k_ - 1][i] - T_[k_ - 2][i]) / sc);
+                const double e = (T_[k_ - 1][i] - T_[k_ - 2][i]) / (rtol_ * scales_[i]);
+                err += e * e;
             }
+            err = std::sqrt(err / static_cast<double>(y.size()));
         }
         if (ok && err <= 1.0) {
             const double grow = err > 0 ? 0.9 * std::pow(err, -1.0 / k_) : 4.0;

@@ -82,7 +82,7 @@ double auto_macro_step(const Scene& scene) {
 RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, const RunOptions& opts) {
     const auto wall0 = Clock::now();
     const Model model = make_model(scene);
-    WebState state = make_initial_state(model);
+    WebState state = opts.initial_state ? *opts.initial_state : make_initial_state(model);
     OpenDrawSystem sys(model, state);
     RunResult result;
     std::unique_ptr<Stepper> stepper;
@@ -101,18 +101,21 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
     std::vector<double> profile_times = scene.outputs.profile_times_s;
     std::sort(profile_times.begin(), profile_times.end());
     std::size_t next_profile = 0;
-    long next_sample = 0;
+    long next_sample = static_cast<long>(std::ceil(state.t / scene.time.sample_interval_s - 1e-9));
     // Movie frames at start + k * interval (exact instants), and snapshot pictures.
     const MovieOutput& movie = scene.outputs.movie;
     const bool frames = opts.images && movie.enabled;
     const double frame_interval = movie.sim_seconds_per_video_second / movie.fps;
-    long next_frame = 0;
+    long next_frame = frames ? std::max(0L, static_cast<long>(std::ceil((state.t - movie.start_s) / frame_interval - 1e-9))) : 0;
     auto frame_time = [&](long k) { return movie.start_s + k * frame_interval; };
     std::vector<double> snapshot_times = opts.images ? scene.outputs.snapshot_times_s : std::vector<double>{};
     std::size_t next_snapshot = 0;
+    // A run continued from a given state skips the instants before its start.
+    while (next_profile < profile_times.size() && profile_times[next_profile] < state.t) ++next_profile;
+    while (next_snapshot < snapshot_times.size() && snapshot_times[next_snapshot] < state.t) ++next_snapshot;
     long rhs_outside = 0;
 
-    double t = 0.0;
+    double t = state.t;
     Eigen::VectorXd f0;
     sys.derivative(t, state.y, f0);
     ++rhs_outside;
@@ -220,6 +223,7 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
     }
     result.t_end_s = t;
     result.final_state = snap;
+    if (opts.final_state) *opts.final_state = state;
     result.rhs_evaluations = stepper->rhs_evaluations() + rhs_outside;
     result.jacobian_evaluations = stepper->jacobian_evaluations();
     result.rejected_steps = stepper->rejected_steps();

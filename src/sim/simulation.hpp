@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "model/web_state.hpp"
 #include "scene/scene.hpp"
 #include "sim/observer.hpp"
 
@@ -30,6 +31,8 @@ struct RunOptions {
     bool progress = false;  // a progress line on stderr (the caller decides whether it is a terminal)
     const volatile std::sig_atomic_t* cancel = nullptr;  // set by a signal handler: stop, status "interrupted"
     bool images = true;  // stop at movie frames and snapshots (off with --no-render: none is scheduled)
+    WebState* final_state = nullptr;          // if set, receives the state at the end (benchmarks, restarts)
+    const WebState* initial_state = nullptr;  // if set, the run continues from it (at its t) instead of P3
 };
 
 RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, const RunOptions& opts = {});

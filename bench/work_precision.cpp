@@ -1,0 +1,327 @@
+// Work-precision benchmark (issue 4): wall time against error for each integrator and
+// tolerance, side by side in one process.
+//   (a) a settled web with its node count frozen (no events), 10 ms, N = 40 and N = 160;
+//       the library peers (Boost odeint, SUNDIALS CVODE) run here when built with OPENDRAW_PEERS;
+//   (b) the steady state with release and attach events, 0.1 s from the initial state;
+//   (c) the Fig 13 transient, 30 s at N = 40 (only with the argument "c": minutes).
+// Prints markdown tables and writes work_precision_<scenario>.png (error against wall time).
+#include <cairo.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "frozen_web.hpp"
+#include "integrate/linear_implicit_extrapolation.hpp"
+#include "integrate/richardson_euler.hpp"
+#ifdef OPENDRAW_HAVE_PEERS
+#include "peers.hpp"
+#endif
+
+using namespace opendraw;
+using namespace opendraw::bench;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct Row {
+    std::string method;
+    double tol;  // rtol, or macro step for richardson_euler
+    double wall_s;
+    long rhs, jac, steps;
+    double err_eps, err_phi_deg, err_pos_m;
+    std::string note;
+};
+
+void print_table(const std::string& title, const std::vector<Row>& rows) {
+    std::printf("\n### %s\n\n| method | tolerance / step | wall s | RHS | Jacobians | steps | max err eps_T | max err phi1 (deg) | err positions (m) |\n"
+                "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n", title.c_str());
+    for (const Row& r : rows) {
+        std::printf("| %s | %.0e | %.3f | %ld | %ld | %ld | %.2e | %s | %s |%s\n", r.method.c_str(), r.tol, r.wall_s, r.rhs,
+                    r.jac, r.steps, r.err_eps, r.err_phi_deg < 0 ? "-" : (std::to_string(r.err_phi_deg)).c_str(),
+                    r.err_pos_m < 0 ? "-" : (std::to_string(r.err_pos_m)).c_str(), r.note.empty() ? "" : (" " + r.note).c_str());
+    }
+    std::fflush(stdout);
+}
+
+// Log-log plot of eps_T error against wall time, one polyline per method.
+void plot(const std::string& path, const std::string& title, const std::vector<Row>& rows) {
+    const int W = 900, H = 600, ml = 90, mr = 220, mt = 50, mb = 70;
+    cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
+    cairo_t* cr = cairo_create(surf);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    double tmin = 1e300, tmax = 0, emin = 1e300, emax = 0;
+    for (const Row& r : rows) {
+        if (r.err_eps <= 0 || !std::isfinite(r.err_eps)) continue;
+        tmin = std::min(tmin, r.wall_s), tmax = std::max(tmax, r.wall_s);
+        emin = std::min(emin, r.err_eps), emax = std::max(emax, r.err_eps);
+    }
+    if (tmax <= 0) return;
+    const double lt0 = std::floor(std::log10(tmin)), lt1 = std::ceil(std::log10(tmax));
+    const double le0 = std::floor(std::log10(emin)), le1 = std::ceil(std::log10(emax));
+    auto X = [&](double t) { return ml + (std::log10(t) - lt0) / std::max(1.0, lt1 - lt0) * (W - ml - mr); };
+    auto Y = [&](double e) { return H - mb - (std::log10(e) - le0) / std::max(1.0, le1 - le0) * (H - mt - mb); };
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, 13);
+    cairo_set_source_rgb(cr, 0.2, 0.2, 0.2);
+    cairo_set_line_width(cr, 1);
+    cairo_rectangle(cr, ml, mt, W - ml - mr, H - mt - mb);
+    cairo_stroke(cr);
+    char buf[64];
+    for (double d = lt0; d <= lt1; ++d) {
+        std::snprintf(buf, sizeof buf, "1e%g", d);
+        cairo_move_to(cr, X(std::pow(10, d)) - 12, H - mb + 20);
+        cairo_show_text(cr, buf);
+    }
+    for (double d = le0; d <= le1; ++d) {
+        std::snprintf(buf, sizeof buf, "1e%g", d);
+        cairo_move_to(cr, ml - 50, Y(std::pow(10, d)) + 4);
+        cairo_show_text(cr, buf);
+    }
+    cairo_move_to(cr, ml + 180, H - 25);
+    cairo_show_text(cr, "wall time (s)");
+    cairo_move_to(cr, 10, mt - 15);
+    cairo_show_text(cr, "max |error in eps_T(t)|");
+    cairo_move_to(cr, ml + 100, mt - 20);
+    cairo_show_text(cr, title.c_str());
+    std::map<std::string, std::vector<const Row*>> by;
+    for (const Row& r : rows)
+        if (r.err_eps > 0 && std::isfinite(r.err_eps)) by[r.method].push_back(&r);
+    const double colors[][3] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
+                                {0.58, 0.4, 0.74},  {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}};
+    int ci = 0, li = 0;
+    for (auto& [name, pts] : by) {
+        const double* c = colors[ci++ % 7];
+        cairo_set_source_rgb(cr, c[0], c[1], c[2]);
+        cairo_set_line_width(cr, 2);
+        std::sort(pts.begin(), pts.end(), [](const Row* a, const Row* b) { return a->wall_s < b->wall_s; });
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            if (i == 0) cairo_move_to(cr, X(pts[i]->wall_s), Y(pts[i]->err_eps));
+            else cairo_line_to(cr, X(pts[i]->wall_s), Y(pts[i]->err_eps));
+        }
+        cairo_stroke(cr);
+        for (const Row* p : pts) {
+            cairo_arc(cr, X(p->wall_s), Y(p->err_eps), 4, 0, 2 * M_PI);
+            cairo_fill(cr);
+        }
+        cairo_move_to(cr, W - mr + 15, mt + 20 + 20 * li++);
+        cairo_show_text(cr, name.c_str());
+    }
+    cairo_destroy(cr);
+    cairo_surface_write_to_png(surf, path.c_str());
+    cairo_surface_destroy(surf);
+    std::printf("\nwrote %s\n", path.c_str());
+}
+
+// ---- (a) frozen node count ------------------------------------------------------------------
+
+struct Trajectory {
+    std::vector<Eigen::VectorXd> states;
+    long rhs = 0, jac = 0, steps = 0;
+    double wall_s = 0;
+};
+
+Trajectory run_own(Stepper& stepper, OdeSystem& sys, Eigen::VectorXd y, const std::vector<double>& t_out) {
+    Trajectory tr;
+    const auto t0 = Clock::now();
+    Eigen::VectorXd f;
+    double t = 0.0;
+    for (double target : t_out) {
+        while (t < target) {
+            sys.derivative(t, y, f);
+            ++tr.rhs;
+            const auto r = stepper.step(sys, t, y, f, target - t);
+            t = r.dt_taken >= target - t ? target : t + r.dt_taken;
+            ++tr.steps;
+        }
+        tr.states.push_back(y);
+    }
+    tr.wall_s = seconds(t0);
+    tr.rhs += stepper.rhs_evaluations();
+    tr.jac = stepper.jacobian_evaluations();
+    return tr;
+}
+
+std::vector<Row> scenario_a(int nodes) {
+    auto web = make_frozen_web(nodes);
+    std::vector<double> t_out;
+    for (int i = 1; i <= 100; ++i) t_out.push_back(i * 1e-4);
+    const Eigen::VectorXd y0 = web->state.y;
+    Scene scene = web->scene;
+    const double dt_auto = auto_macro_step(scene);
+
+    // Reference: seulex (6 stages) at rtol 1e-10, checked against richardson_euler (3
+    // extrapolations) at a quarter of its stable step; the table's first row gives their distance.
+    LinearImplicitExtrapolation ref_stepper(6, 1e-10, 1e-6);
+    const Trajectory ref = run_own(ref_stepper, *web->frozen, y0, t_out);
+    auto errors = [&](const std::vector<Eigen::VectorXd>& states, Row& row) {
+        row.err_eps = 0;
+        for (std::size_t i = 0; i < states.size(); ++i)
+            row.err_eps = std::max(row.err_eps, std::abs(eps_T_of(*web->system, t_out[i], states[i]) -
+                                                         eps_T_of(*web->system, t_out[i], ref.states[i])));
+        const int k = nodes - 2;
+        double e = 0;
+        for (int i = 0; i < 2 * k; ++i) e = std::max(e, std::abs(states.back()[2 + i] - ref.states.back()[2 + i]));
+        row.err_pos_m = e;
+        row.err_phi_deg = -1;
+    };
+    std::vector<Row> rows;
+    {
+        RichardsonEuler check(3, 0.25 * dt_auto);
+        const Trajectory tr = run_own(check, *web->frozen, y0, t_out);
+        Row row{"reference check: richardson_euler m=3", 0.25 * dt_auto, tr.wall_s, tr.rhs, 0, tr.steps, 0, 0, 0, "vs seulex 1e-10"};
+        errors(tr.states, row);
+        rows.push_back(row);
+    }
+    for (double factor : {1.0, 0.5}) {
+        RichardsonEuler re(2, factor * dt_auto);
+        const Trajectory tr = run_own(re, *web->frozen, y0, t_out);
+        Row row{"richardson_euler m=2", factor * dt_auto, tr.wall_s, tr.rhs, 0, tr.steps, 0, 0, 0, ""};
+        errors(tr.states, row);
+        rows.push_back(row);
+    }
+    for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
+        LinearImplicitExtrapolation se(4, rtol, 1e-6);
+        const Trajectory tr = run_own(se, *web->frozen, y0, t_out);
+        Row row{"seulex k=4", rtol, tr.wall_s, tr.rhs, tr.jac, tr.steps, 0, 0, 0, ""};
+        errors(tr.states, row);
+        rows.push_back(row);
+    }
+#ifdef OPENDRAW_HAVE_PEERS
+    for (const std::string& method : peer_methods()) {
+        for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
+            if (nodes > 80 && (method == "odeint_dopri5" || method == "odeint_bulirsch_stoer") && rtol < 1e-6) continue;
+            const PeerRun pr = run_peer(method, *web->frozen, 0.0, y0, t_out, rtol);
+            Row row{method, rtol, pr.wall_s, pr.rhs, pr.jacobians, pr.steps, -1, -1, -1, pr.error};
+            if (pr.error.empty()) errors(pr.at_outputs, row);
+            rows.push_back(row);
+        }
+    }
+#endif
+    return rows;
+}
+
+// ---- (b), (c): full runs with events --------------------------------------------------------
+
+struct Record final : Observer {
+    std::vector<double> eps;
+    std::vector<double> phi1;
+    void on_sample(const Snapshot& s) override { eps.push_back(s.eps_T); }
+    void on_release(double, double phi1_rad) override { phi1.push_back(phi1_rad * 180.0 / M_PI); }
+};
+
+struct FullRun {
+    Record rec;
+    WebState final_state;
+    RunResult result;
+};
+
+FullRun full_run(Scene scene, const WebState* start = nullptr) {
+    FullRun fr;
+    RunOptions opts;
+    opts.final_state = &fr.final_state;
+    opts.initial_state = start;
+    fr.result = simulate(scene, {&fr.rec}, opts);
+    return fr;
+}
+
+Row compare(const std::string& method, double tol, const FullRun& run, const FullRun& ref) {
+    Row row{method, tol, run.result.wall_s, run.result.rhs_evaluations, run.result.jacobian_evaluations,
+            run.result.steps, 0, 0, -1, ""};
+    for (std::size_t i = 0; i < std::min(run.rec.eps.size(), ref.rec.eps.size()); ++i)
+        row.err_eps = std::max(row.err_eps, std::abs(run.rec.eps[i] - ref.rec.eps[i]));
+    const std::size_t n = std::min(run.rec.phi1.size(), ref.rec.phi1.size());
+    for (std::size_t i = 0; i < n; ++i) row.err_phi_deg = std::max(row.err_phi_deg, std::abs(run.rec.phi1[i] - ref.rec.phi1[i]));
+    if (run.rec.phi1.size() != ref.rec.phi1.size())
+        row.note = "releases " + std::to_string(run.rec.phi1.size()) + " vs " + std::to_string(ref.rec.phi1.size());
+    if (run.final_state.nodes() == ref.final_state.nodes()) {
+        const int k = ref.final_state.nodes() - 2;
+        double e = 0;
+        for (int i = 0; i < 2 * k; ++i) e = std::max(e, std::abs(run.final_state.y[2 + i] - ref.final_state.y[2 + i]));
+        row.err_pos_m = e;
+    }
+    return row;
+}
+
+// Runs every method over [t_start, scene.time.end_s] from one state (the settled web, where
+// release and attach are regular; from the straight initial web a node can graze roll 2, and
+// whether it touches then hangs on 1e-9 m, which no tolerance study can compare across).
+std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<double>& rtols, double ref_rtol,
+                                 const std::vector<double>& re_step_factors) {
+    std::vector<Row> rows;
+    WebState start;
+    {
+        Scene settle = scene;
+        settle.time.end_s = t_start;
+        RunOptions opts;
+        opts.final_state = &start;
+        simulate(settle, {}, opts);
+    }
+    Scene s = scene;
+    s.numerics.integrator = IntegratorKind::seulex;
+    s.numerics.rtol = ref_rtol;
+    s.numerics.stages = 6;
+    const FullRun ref = full_run(s, &start);
+    s.numerics.stages = 4;
+    for (double factor : re_step_factors) {
+        Scene r = scene;
+        r.numerics.integrator = IntegratorKind::richardson_euler;
+        r.numerics.macro_step_s = factor * auto_macro_step(scene);
+        const FullRun re = full_run(r, &start);
+        rows.push_back(compare("richardson_euler m=2", re.result.macro_step_s, re, ref));
+    }
+    for (double rtol : rtols) {
+        s.numerics.rtol = rtol;
+        rows.push_back(compare("seulex k=4", rtol, full_run(s, &start), ref));
+    }
+    return rows;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const std::string which = argc > 1 ? argv[1] : "ab";
+    std::printf("opendraw work-precision benchmark (one core; errors against a reference, see bench/work_precision.cpp)\n");
+    if (which.find('a') != std::string::npos) {
+        for (int n : {40, 160}) {
+            const auto rows = scenario_a(n);
+            print_table("(a) frozen node count, 10 ms, N = " + std::to_string(n), rows);
+            plot("work_precision_a_N" + std::to_string(n) + ".png", "(a) frozen web, 10 ms, N = " + std::to_string(n), rows);
+        }
+    }
+    if (which.find('b') != std::string::npos) {
+        for (int n : {40, 160}) {
+            if (which.find("40") != std::string::npos && n != 40) continue;
+            Scene s;
+            s.name = "wp_b";
+            s.numerics.nodes = n;
+            s.time.end_s = 0.3;
+            s.time.sample_interval_s = 1e-4;
+            // richardson_euler converges at first order through events (they fall on substeps), so
+            // its rows span a wide range of steps; at N = 160 each halving costs minutes.
+            const std::vector<double> factors = n == 40 ? std::vector<double>{1.0, 0.25, 1.0 / 16} : std::vector<double>{1.0, 0.5};
+            const auto rows = scenario_events(s, 0.2, {1e-5, 1e-6, 1e-7, 1e-8}, 1e-10, factors);
+            print_table("(b) steady state with events, 0.2-0.3 s, N = " + std::to_string(n) +
+                            " (reference: seulex 6 stages, rtol 1e-10)", rows);
+            plot("work_precision_b_N" + std::to_string(n) + ".png", "(b) steady state with events, 0.1 s, N = " + std::to_string(n), rows);
+        }
+    }
+    if (which.find('c') != std::string::npos) {
+        Scene s;
+        s.name = "wp_c";
+        s.machine.speed_m_per_s = 1600.0 / 60.0;
+        s.perturbations.push_back({PerturbedQuantity::youngs_modulus, RampShape::step, 5.0, 3.0, 0.0, 0.85});
+        s.time.end_s = 30.0;
+        s.time.sample_interval_s = 1e-3;
+        const auto rows = scenario_events(s, 0.0, {1e-6, 1e-7}, 1e-9, {1.0});
+        print_table("(c) Fig 13 transient, 30 s, N = 40 (reference: seulex rtol 1e-9)", rows);
+    }
+    return 0;
+}
