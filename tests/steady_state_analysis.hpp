@@ -78,13 +78,15 @@ private:
     double first_release_ = 0, last_release_ = 0;
 };
 
-inline Scene fig8_scene(int nodes) {
+inline Scene fig8_scene(int nodes, IntegratorKind integrator = IntegratorKind::richardson_euler) {
     Scene s;
     s.name = "fig8";
     s.web.viscosity_m2_per_s = 30.0;
     s.machine.speed_m_per_s = 1400.0 / 60.0;
     s.machine.draw = 0.03;
     s.numerics.nodes = nodes;
+    s.numerics.integrator = integrator;
+    s.numerics.rtol = 1e-6;
     s.time.end_s = 1.0;
     s.time.sample_interval_s = 2e-5;  // ~16 samples per release interval at N = 40
     return s;
@@ -97,8 +99,8 @@ struct Continuum {
     double rate(double x) const { return k * (v2 - v1) * std::exp(-k * x) / (1 - std::exp(-k * length)); }
 };
 
-inline void check_fig8_steady_state(int nodes) {
-    const Scene scene = fig8_scene(nodes);
+inline void check_fig8_steady_state(int nodes, IntegratorKind integrator = IntegratorKind::richardson_euler) {
+    const Scene scene = fig8_scene(nodes, integrator);
     const Model model = make_model(scene);
     SteadyStateAverager avg(0.5, 1.0, 0.5e-3, 700);
     const RunResult r = simulate(scene, {&avg});

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <memory>
 
 #include "integrate/linear_implicit_extrapolation.hpp"
@@ -197,7 +199,14 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
         // Steps never straddle a kink of the inputs (a perturbation switching on, off, or ending a ramp).
         while (next_breakpoint < breakpoints.size() && breakpoints[next_breakpoint] <= t) ++next_breakpoint;
         if (next_breakpoint < breakpoints.size()) stop = std::min(stop, breakpoints[next_breakpoint]);
-        const auto r = stepper->step(sys, t, state.y, f0, stop - t);
+        Stepper::Result r{};
+        try {
+            r = stepper->step(sys, t, state.y, f0, stop - t);
+        } catch (const std::runtime_error& e) {  // e.g. an adaptive step collapsing: a numerical failure
+            result.message = std::string("numerical failure at t = ") + std::to_string(t) + " s: " + e.what();
+            diverged = true;
+            break;
+        }
         const double t_next = (!r.cut_at_event && r.dt_taken >= stop - t) ? stop : t + r.dt_taken;
         const double t_mid = 0.5 * (t + t_next);  // roll rotation by the midpoint rule
         state.roll1_angle_rad -= model.v1_at(t_mid) / model.r1 * (t_next - t);
