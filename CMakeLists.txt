@@ -65,6 +65,17 @@ endif()
 # Benchmarks: built on request (`cmake --build build --target bench`), never run by ctest.
 add_executable(bench_render_pipeline EXCLUDE_FROM_ALL bench/render_pipeline.cpp)
 target_link_libraries(bench_render_pipeline PRIVATE opendraw_core)
+# Stability stress (label "stress"): the grid of N, nu and speed, and steps past the limit.
+file(GLOB OPENDRAW_STRESS_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/stress_*.cpp)
+if(OPENDRAW_STRESS_TESTS)
+  add_executable(opendraw_stress_tests ${OPENDRAW_STRESS_TESTS})
+  target_link_libraries(opendraw_stress_tests PRIVATE opendraw_core GTest::gtest_main)
+  target_compile_definitions(opendraw_stress_tests PRIVATE OPENDRAW_BIN="$<TARGET_FILE:opendraw>"
+                             OPENDRAW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  add_dependencies(opendraw_stress_tests opendraw)
+  gtest_discover_tests(opendraw_stress_tests PROPERTIES LABELS stress COST 5000 DISCOVERY_TIMEOUT 60)
+endif()
+
 # The work-precision benchmark draws its plot with Cairo (Debian: libcairo2-dev).
 pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
 set(OPENDRAW_BENCHES bench_render_pipeline)
@@ -83,6 +94,8 @@ if(CAIRO_FOUND)
     find_library(SUNDIALS_SUNMATRIXBAND sundials_sunmatrixband REQUIRED)
     find_library(SUNDIALS_SUNLINSOLBAND sundials_sunlinsolband REQUIRED)
     target_sources(bench_work_precision PRIVATE bench/peers.cpp)
+    # Boost 1.74's ublas (rosenbrock4) uses std::allocator::construct, removed in C++20.
+    set_source_files_properties(bench/peers.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
     target_compile_definitions(bench_work_precision PRIVATE OPENDRAW_HAVE_PEERS NDEBUG BOOST_UBLAS_NDEBUG)
     target_link_libraries(bench_work_precision PRIVATE Boost::headers ${SUNDIALS_CVODE} ${SUNDIALS_NVECSERIAL}
                           ${SUNDIALS_SUNMATRIXBAND} ${SUNDIALS_SUNLINSOLBAND})

@@ -1,0 +1,94 @@
+// Numerical stability stress (ctest label "stress"): N from 10 to 640, nu from 1 to 100 m^2/s,
+// speeds from 500 to 2500 m/min, 5 ms each from the initial web. The adaptive stepper must never
+// diverge on these physical parameters; the explicit one, pushed past its stability limit, must
+// end as `diverged` (exit 3) with the time and the place, and no NaN or inf may reach a file.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "cli_helpers.hpp"
+#include "sim/simulation.hpp"
+
+using namespace opendraw;
+using namespace opendraw::testing;
+
+namespace {
+
+struct FiniteCheck final : Observer {
+    bool finite = true;
+    long samples = 0;
+    void on_sample(const Snapshot& s) override {
+        ++samples;
+        for (double v : {s.eps_T, s.eps_max, s.phi1_deg, s.takeoff_deg, s.web_length_m}) finite = finite && std::isfinite(v);
+        for (double v : s.x_m) finite = finite && std::isfinite(v);
+    }
+};
+
+Scene stress_scene(int nodes, double nu, double speed_m_per_min) {
+    Scene s;
+    s.name = "stress";
+    s.numerics.nodes = nodes;
+    s.web.viscosity_m2_per_s = nu;
+    s.machine.speed_m_per_s = speed_m_per_min / 60.0;
+    s.time.end_s = 0.005;
+    s.time.sample_interval_s = 1e-4;
+    s.time.stop_at_break = false;  // a break is physics; the test is about the numerics
+    return s;
+}
+
+}  // namespace
+
+TEST(Stress, AdaptiveStepperNeverDivergesOnPhysicalParameters) {
+    std::printf("| N | nu m^2/s | speed m/min | status | steps | rejected | wall s |\n| --- | --- | --- | --- | --- | --- | --- |\n");
+    for (int n : {10, 40, 160, 640})
+        for (double nu : {1.0, 10.0, 100.0})
+            for (double v : {500.0, 1500.0, 2500.0}) {
+                Scene s = stress_scene(n, nu, v);
+                s.numerics.integrator = IntegratorKind::seulex;
+                s.numerics.rtol = 1e-5;
+                FiniteCheck check;
+                const RunResult r = simulate(s, {&check});
+                std::printf("| %d | %g | %g | %s | %ld | %ld | %.2f |\n", n, nu, v, r.status.c_str(), r.steps,
+                            r.rejected_steps, r.wall_s);
+                EXPECT_NE(r.status, "diverged") << "N=" << n << " nu=" << nu << " v=" << v << ": " << r.message;
+                EXPECT_TRUE(check.finite);
+                EXPECT_EQ(check.samples, 51);
+            }
+}
+
+TEST(Stress, ExplicitSchemeAtItsAutomaticStepStaysStable) {
+    // N = 160 at nu = 100 needs 10 ns steps: minutes; the long suite runs N = 160 at nu = 30.
+    for (int n : {10, 40})
+        for (double nu : {1.0, 10.0, 100.0})
+            for (double v : {500.0, 2500.0}) {
+                FiniteCheck check;
+                const RunResult r = simulate(stress_scene(n, nu, v), {&check});
+                EXPECT_NE(r.status, "diverged") << "N=" << n << " nu=" << nu << " v=" << v << ": " << r.message;
+                EXPECT_TRUE(check.finite);
+            }
+}
+
+TEST(Stress, StepsPastTheStabilityLimitEndAsDivergedWithTimeAndPlace) {
+    for (int n : {10, 40, 160}) {
+        const Scene base = stress_scene(n, 10.0, 1400.0);
+        const double limit = auto_macro_step(base) / base.numerics.step_safety;
+        for (double factor : {1.5, 4.0, 30.0}) {
+            const auto dir = scratch_dir("unstable");
+            char yaml[400];
+            std::snprintf(yaml, sizeof yaml,
+                          "name: unstable\nnumerics: {nodes: %d, macro_step_s: %.6g}\n"
+                          "time: {end_s: 0.005, sample_interval_s: 1.0e-4, stop_at_break: false}\n",
+                          n, factor * limit);
+            write_text(dir / "s.yaml", yaml);
+            const CommandResult r = run_opendraw(dir, "run s.yaml --out o --quiet");
+            EXPECT_EQ(r.exit_code, 3) << "N=" << n << " step " << factor << "x the limit\n" << r.output;
+            EXPECT_NE(r.output.find("numerical divergence at t = "), std::string::npos) << r.output;
+            const std::string ts = read_text(dir / "o" / "timeseries.csv");
+            for (const char* bad : {"nan", "inf", "NaN", "Inf"}) EXPECT_EQ(ts.find(bad), std::string::npos);
+            EXPECT_NE(read_text(dir / "o" / "summary.json").find("\"status\": \"diverged\""), std::string::npos);
+            std::filesystem::remove_all(dir);
+        }
+    }
+}
