@@ -50,4 +50,16 @@ Model make_model(const Scene& s) {
     return m;
 }
 
+int min_nodes_to_adhere(const Scene& s) {
+    if (!std::isfinite(s.adhesion.roll1_N_per_m)) return 3;
+    const Geometry& g = s.geometry;
+    const double alpha = std::acos((g.roll1_radius_m + g.roll2_radius_m) / g.center_distance_m);
+    const double free_length = (g.roll1_radius_m + g.roll2_radius_m) * std::tan(alpha);
+    const double v1 = s.machine.speed_m_per_s / (1.0 + s.machine.draw);
+    const WebMaterial& w = s.web;
+    const double force_per_metre_of_spacing = w.density_kg_per_m3 * w.thickness_m * w.width_m * v1 * v1 / g.roll1_radius_m;
+    const double a0_max = s.adhesion.roll1_N_per_m * w.width_m / force_per_metre_of_spacing;
+    return std::max(3, static_cast<int>(std::floor(free_length / a0_max)) + 2);
+}
+
 }  // namespace opendraw

@@ -45,4 +45,9 @@ struct Model {
 
 Model make_model(const Scene& scene);
 
+// Fewest nodes at which a node on roll 1 stays there against its own centrifugal force at the
+// nominal speed: m0 v1^2 / r1 < W_a' W with m0 = rho a0 T W (P14 compares a per-node force with
+// a per-width adhesion, so coarse webs fly off fast rolls). 3 when adhesion is infinite.
+int min_nodes_to_adhere(const Scene& scene);
+
 }  // namespace opendraw

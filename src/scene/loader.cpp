@@ -2,6 +2,8 @@
 // keys of one map, so unknown-key messages and the parsing can never disagree.
 #include "scene/loader.hpp"
 
+#include "model/model.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -838,6 +840,18 @@ void Loader::check_relations() {
         fail(where_of("render.strain_max"), "render.strain_max",
              "must exceed render.strain_min = " + format(r.strain_min) + " (got " + format(strain_max) +
                  "); valid: > " + format(r.strain_min));
+
+    // A node on roll 1 carries m0 = rho a0 T W; when its centrifugal force m0 v1^2 / r1 alone beats the
+    // adhesion W_a' W, every new node is released at once and the web cannot stay on the roll
+    // (P14 compares a per-node force with a per-width adhesion, so this depends on N).
+    if (scene_.experiment == Experiment::open_draw) {
+        const int n_min = min_nodes_to_adhere(scene_);
+        if (scene_.numerics.nodes < n_min)
+            fail(where_of("numerics.nodes"), "numerics.nodes",
+                 "too few nodes for the web to adhere to roll 1 at " + format(scene_.machine.speed_m_per_s * 60.0) +
+                     " m/min: one node's centrifugal force m v1^2/r1 exceeds the adhesion W_a' W (got " +
+                     std::to_string(scene_.numerics.nodes) + "); valid: >= " + std::to_string(n_min));
+    }
 
     const AirGust& gust = scene_.forces.air_gust;
     if (gust.shape != RampShape::step && gust.ramp_s <= 0.0)

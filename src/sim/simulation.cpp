@@ -129,7 +129,8 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
 
     for (;;) {
         // Events found at the end of the last step (or inside it, where the stepper cut it short).
-        for (int guard = 0; guard < 8 && sys.probe().any_event(); ++guard) {
+        int events_now = 0;
+        for (; events_now < 8 && sys.probe().any_event(); ++events_now) {
             const long releases_before = state.releases, attachments_before = state.attachments;
             if (!sys.apply_events(t)) break;
             sys.derivative(t, state.y, f0);
@@ -141,6 +142,17 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
         }
         sys.update_health();
         const Probe& probe = sys.probe();
+        if (events_now == 8 && probe.release1()) {
+            // Each new node releases at once: its centrifugal force alone beats the adhesion.
+            char buf[256];
+            std::snprintf(buf, sizeof buf,
+                          "release cascade at t = %.9g s: a new node on roll 1 is released at once (normal force %.4g N "
+                          "over the adhesion %.4g N); the web cannot adhere at this speed with nodes of %.3g m",
+                          t, probe.roll1_normal_force_N, probe.roll1_threshold_N, model.a0);
+            result.message = buf;
+            diverged = true;
+            break;
+        }
         if (!probe.finite || probe.eps_max > kSanityStrain || state.nodes() > kMaxNodes || state.nodes() < 3) {
             char buf[256];
             if (!probe.finite)
