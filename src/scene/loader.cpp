@@ -799,28 +799,20 @@ void Loader::check_relations() {
              "must not exceed time.end_s = " + format(t.end_s) + " s (got " + format(t.sample_interval_s) +
                  " s); valid: (0, " + format(t.end_s) + "] s");
 
-    std::vector<double>& profiles = scene_.outputs.profile_times_s;
-    for (std::size_t i = 0; i < profiles.size(); ++i) {
-        const std::string key = "outputs.profiles_at_s." + std::to_string(i);
-        if (profiles[i] > t.end_s)
-            fail(where_of(key), key,
-                 "must not exceed time.end_s = " + format(t.end_s) + " s (got " + format(profiles[i]) +
-                     " s); valid: [0, " + format(t.end_s) + "] s");
+    // Output instants within the run, in order (consumers step through them; the order in the
+    // file carries no meaning).
+    for (auto [times, list_key] : {std::pair<std::vector<double>*, const char*>{&scene_.outputs.profile_times_s, "outputs.profiles_at_s"},
+                                   {&scene_.outputs.snapshot_times_s, "outputs.snapshots"}}) {
+        for (std::size_t i = 0; i < times->size(); ++i) {
+            const std::string key = std::string(list_key) + "." + std::to_string(i);
+            if ((*times)[i] > t.end_s)
+                fail(where_of(key), key,
+                     "must not exceed time.end_s = " + format(t.end_s) + " s (got " + format((*times)[i]) +
+                         " s); valid: [0, " + format(t.end_s) + "] s");
+        }
+        std::sort(times->begin(), times->end());
+        times->erase(std::unique(times->begin(), times->end()), times->end());
     }
-    // Consumers step through the times in order; the order in the file carries no meaning.
-    std::sort(profiles.begin(), profiles.end());
-    profiles.erase(std::unique(profiles.begin(), profiles.end()), profiles.end());
-
-    std::vector<double>& snapshots = scene_.outputs.snapshot_times_s;
-    for (std::size_t i = 0; i < snapshots.size(); ++i) {
-        const std::string key = "outputs.snapshots." + std::to_string(i);
-        if (snapshots[i] > t.end_s)
-            fail(where_of(key), key,
-                 "must not exceed time.end_s = " + format(t.end_s) + " s (got " + format(snapshots[i]) +
-                     " s); valid: [0, " + format(t.end_s) + "] s");
-    }
-    std::sort(snapshots.begin(), snapshots.end());
-    snapshots.erase(std::unique(snapshots.begin(), snapshots.end()), snapshots.end());
 
     // yuv420p halves the chroma planes: H.264 frames need even sizes (PNG output keeps the rule
     // so that one scene can switch formats).
