@@ -170,11 +170,6 @@ void ImageOutputs::on_sample(const Snapshot& s) { impl_->push(Item{ItemKind::sam
 void ImageOutputs::on_frame(const Snapshot& s) { impl_->push(Item{ItemKind::frame, s, 0, 0}); }
 void ImageOutputs::on_snapshot_time(const Snapshot& s) { impl_->push(Item{ItemKind::snapshot, s, 0, 0}); }
 
-long ImageOutputs::frames_done() const {
-    std::lock_guard lock(impl_->mutex);
-    return impl_->frames;
-}
-
 void ImageOutputs::commit() {
     Impl& m = *impl_;
     m.stop_worker();

@@ -27,7 +27,6 @@ public:
     void commit();
     // Waits for the worker and keeps what was made under the early-stop names.
     void abandon();
-    long frames_done() const;
 
 private:
     struct Impl;

@@ -33,7 +33,6 @@ void release_from_roll1(const Model& m, WebState& s, double t) {
 
     s.releases += 1;
     s.phi1_rad = phi0;  // P5
-    s.last_release_t = t;
 }
 
 void release_from_roll2(const Model& m, WebState& s, double t, double last_bond_length_m) {

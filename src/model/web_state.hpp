@@ -33,7 +33,6 @@ struct WebState {
     long attachments = 0;               // to roll 2
     long roll2_releases = 0;
     double phi1_rad = 0.0;              // polar angle of node 0 at the last release (P5)
-    double last_release_t = -1.0;
     double roll1_angle_rad = 0.0;       // rotation of the roll surfaces since t = 0 (for pictures)
     double roll2_angle_rad = 0.0;
 

@@ -483,8 +483,6 @@ Renderer::Renderer(const RenderGeometry& geometry, const RenderSettings& setting
 
 Renderer::~Renderer() = default;
 
-ViewBox Renderer::view_box(const Snapshot& web) const { return impl_->view_box(web); }
-
 Image Renderer::render(const FrameInput& frame) {
     impl_->gl.begin_frame(kBackground.r, kBackground.g, kBackground.b);
     if (impl_->set.view == ViewKind::side) impl_->side_view(frame);

@@ -50,8 +50,6 @@ public:
     Renderer& operator=(const Renderer&) = delete;
 
     Image render(const FrameInput& frame);
-    // The world box the side view shows for this snapshot (automatic framing or the zoom box).
-    ViewBox view_box(const Snapshot& web) const;
 
 private:
     struct Impl;
