@@ -270,7 +270,9 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
     Scene s = scene;
     s.numerics.integrator = IntegratorKind::seulex;
     s.numerics.rtol = ref_rtol;
+    s.numerics.stages = 6;
     const FullRun ref = full_run(s, &start);
+    s.numerics.stages = 4;
     for (double factor : re_step_factors) {
         Scene r = scene;
         r.numerics.integrator = IntegratorKind::richardson_euler;
@@ -310,7 +312,7 @@ int main(int argc, char** argv) {
             const std::vector<double> factors = n == 40 ? std::vector<double>{1.0, 0.25, 1.0 / 16} : std::vector<double>{1.0, 0.5};
             const auto rows = scenario_events(s, 0.2, {1e-5, 1e-6, 1e-7, 1e-8}, 1e-10, factors);
             print_table("(b) steady state with events, 0.2-0.3 s, N = " + std::to_string(n) +
-                            " (reference: seulex rtol 1e-10)", rows);
+                            " (reference: seulex 6 stages, rtol 1e-10)", rows);
             plot("work_precision_b_N" + std::to_string(n) + ".png", "(b) steady state with events, 0.1 s, N = " + std::to_string(n), rows);
         }
     }

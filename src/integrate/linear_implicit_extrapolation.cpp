@@ -115,70 +115,42 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
 
     double H = std::min(h_next_, dt_max);
     for (;;) {
+        bool ok = true;
+        for (int j = 0; j < k_ && ok; ++j) ok = sequence(sys, t, y, f0, H, j + 1, T_[j]);
         double err = 1e300;
-        const bool ok = extrapolate(sys, t, y, f0, H, err);
+        if (ok) {
+            // Aitken-Neville for an error expansion in powers of h: T_{j,l+1} = T_{j,l} + (T_{j,l} - T_{j-1,l}) / (n_j / n_{j-l} - 1)
+            for (int l = 1; l < k_; ++l)
+                for (int j = k_ - 1; j >= l; --j)
+                    T_[j] += (T_[j] - T_[j - 1]) / (static_cast<double>(j + 1) / (j + 1 - l) - 1.0);
+            // T_[k-1] is now T_{k,k}; T_[k-2] holds T_{k-1,k-1}, the lower-order companion.
+            // Root-mean-square of the scaled error, as in Hairer's and SUNDIALS' codes: a transient
+            // at one node after a release is measured against the whole web, not alone.
+            err = 0.0;
+            for (int i = 0; i < y.size(); ++i) {
+                const double e = (T_[k_ - 1][i] - T_[k_ - 2][i]) / (rtol_ * scales_[i]);
+                err += e * e;
+            }
+            err = std::sqrt(err / static_cast<double>(y.size()));
+        }
         if (ok && err <= 1.0) {
             const double grow = err > 0 ? 0.9 * std::pow(err, -1.0 / k_) : 4.0;
             const bool limited = H >= dt_max;
             h_next_ = limited ? std::max(h_next_, H * std::min(4.0, std::max(0.2, grow))) : H * std::min(4.0, std::max(0.2, grow));
-            y1_ = T_[k_ - 1];
-            sys.derivative(t + H, y1_, f1_);
+            sys.derivative(t + H, T_[k_ - 1], f1_);
             ++rhs_;
-            if (!sys.event_pending()) {
-                y = y1_;
-                return {H, false};
+            if (sys.event_pending()) {
+                const double s = locate_event(sys, t, H, y, f0, T_[k_ - 1], f1_, interp_);
+                y = interp_;
+                return {s * H, true};
             }
-            return cut_at_event(sys, t, y, f0, H);
+            y = T_[k_ - 1];
+            return {H, false};
         }
         ++rejected_;
         H *= ok ? std::max(0.2, 0.9 * std::pow(err, -1.0 / k_)) : 0.25;
         if (H < 1e-14) throw std::runtime_error("linear implicit extrapolation: step size underflow");
     }
-}
-
-bool LinearImplicitExtrapolation::extrapolate(OdeSystem& sys, double t, const Eigen::VectorXd& y,
-                                              const Eigen::VectorXd& f0, double H, double& err) {
-    for (int j = 0; j < k_; ++j)
-        if (!sequence(sys, t, y, f0, H, j + 1, T_[j])) return false;
-    // Aitken-Neville for an error expansion in powers of h: T_{j,l+1} = T_{j,l} + (T_{j,l} - T_{j-1,l}) / (n_j / n_{j-l} - 1)
-    for (int l = 1; l < k_; ++l)
-        for (int j = k_ - 1; j >= l; --j) T_[j] += (T_[j] - T_[j - 1]) / (static_cast<double>(j + 1) / (j + 1 - l) - 1.0);
-    // T_[k-1] is now T_{k,k}; T_[k-2] holds T_{k-1,k-1}, the lower-order companion. Root-mean-square
-    // of the scaled error, as in Hairer's and SUNDIALS' codes: a transient at one node after a
-    // release is measured against the whole web, not alone.
-    err = 0.0;
-    for (int i = 0; i < y.size(); ++i) {
-        const double e = (T_[k_ - 1][i] - T_[k_ - 2][i]) / (rtol_ * scales_[i]);
-        err += e * e;
-    }
-    err = std::sqrt(err / static_cast<double>(y.size()));
-    return true;
-}
-
-Stepper::Result LinearImplicitExtrapolation::cut_at_event(OdeSystem& sys, double t, Eigen::VectorXd& y,
-                                                          const Eigen::VectorXd& f0, double H) {
-    // The crossing lies in (t, t + H]. The cubic interpolant places it; the state there is then
-    // computed by an accurate step, because over a long high-order step the interpolant is the
-    // less accurate of the two. If that state has not crossed yet, the step ends just before the
-    // event and the next one, kept short, finds it on a tighter interpolant.
-    const double s = locate_event(sys, t, H, y, f0, y1_, f1_, interp_);
-    if (s >= 1.0) {
-        y = y1_;
-        return {H, true};
-    }
-    const double Hs = s * H;
-    double err = 0.0;
-    if (!extrapolate(sys, t, y, f0, Hs, err)) {
-        y = interp_;
-        return {Hs, true};
-    }
-    const Eigen::VectorXd& at = T_[k_ - 1];
-    sys.derivative(t + Hs, at, f1_);
-    ++rhs_;
-    const bool crossed = sys.event_pending();
-    y = at;
-    if (!crossed) h_next_ = std::min(h_next_, std::max(2.0 * (H - Hs), 1e-12));
-    return {Hs, crossed};
 }
 
 }  // namespace opendraw

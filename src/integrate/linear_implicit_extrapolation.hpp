@@ -26,10 +26,6 @@ private:
     // Linearly implicit Euler with n substeps over H from (t, y), result in out.
     bool sequence(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0, double H, int n,
                   Eigen::VectorXd& out);
-    // All stages over H and the extrapolation; err is the scaled error estimate. False if a
-    // factorization failed or the result is not finite.
-    bool extrapolate(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0, double H, double& err);
-    Result cut_at_event(OdeSystem& sys, double t, Eigen::VectorXd& y, const Eigen::VectorXd& f0, double H);
     // One linear solve (I - h J) delta = r, in place on r (state order).
     void solve_step(double h, Eigen::VectorXd& r);
     double locate_event(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0, const Eigen::VectorXd& f0,
@@ -47,7 +43,7 @@ private:
     std::vector<Eigen::VectorXd> other_columns_;
     Eigen::VectorXd rhs_v_;
     std::vector<Eigen::VectorXd> T_;
-    Eigen::VectorXd f_, f_t_, delta_, rhs_banded_, work_y_, work_f_, y1_, f1_, scales_, interp_;
+    Eigen::VectorXd f_, f_t_, delta_, rhs_banded_, work_y_, work_f_, f1_, scales_, interp_;
 };
 
 }  // namespace opendraw
