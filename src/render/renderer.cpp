@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <initializer_list>
 #include <numbers>
 
 #include "render/font.hpp"
@@ -120,30 +121,10 @@ struct Renderer::Impl {
         flat_prog = build_program("flat.vert", "flat.frag");
         text_prog = build_program("text.vert", "text.frag");
         lit_prog = build_program("lit.vert", "lit.frag");
-        glGenVertexArrays(1, &vao2d);
-        glGenBuffers(1, &vbo2d);
-        glBindVertexArray(vao2d);
-        glBindBuffer(GL_ARRAY_BUFFER, vbo2d);
-        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-        glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(2 * sizeof(float)));
-        glEnableVertexAttribArray(0);
-        glEnableVertexAttribArray(1);
-        glGenVertexArrays(1, &vao_text);
-        glGenBuffers(1, &vbo_text);
-        glBindVertexArray(vao_text);
-        glBindBuffer(GL_ARRAY_BUFFER, vbo_text);
-        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(GlyphQuadVertex), nullptr);
-        glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(GlyphQuadVertex), reinterpret_cast<void*>(2 * sizeof(float)));
-        glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, sizeof(GlyphQuadVertex), reinterpret_cast<void*>(4 * sizeof(float)));
-        for (int i = 0; i < 3; ++i) glEnableVertexAttribArray(i);
-        glGenVertexArrays(1, &vao3d);
-        glGenBuffers(1, &vbo3d);
-        glBindVertexArray(vao3d);
-        glBindBuffer(GL_ARRAY_BUFFER, vbo3d);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 10 * sizeof(float), nullptr);
-        glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 10 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
-        glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, 10 * sizeof(float), reinterpret_cast<void*>(6 * sizeof(float)));
-        for (int i = 0; i < 3; ++i) glEnableVertexAttribArray(i);
+        vertex_array(vao2d, vbo2d, {2, 4});        // position, colour
+        static_assert(sizeof(GlyphQuadVertex) == 8 * sizeof(float), "text vertices are 8 floats");
+        vertex_array(vao_text, vbo_text, {2, 2, 4});  // position, uv, colour (GlyphQuadVertex)
+        vertex_array(vao3d, vbo3d, {3, 3, 4});       // position, normal, colour
         const FontAtlas* fonts[3] = {&font, &font_small, &font_title};
         glGenTextures(3, atlas_tex);
         for (int i = 0; i < 3; ++i) {
@@ -159,6 +140,23 @@ struct Renderer::Impl {
         }
         glEnable(GL_BLEND);
         glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    }
+
+    // A vertex array of consecutive float attributes with the given component counts.
+    static void vertex_array(unsigned& vao, unsigned& vbo, std::initializer_list<int> sizes) {
+        glGenVertexArrays(1, &vao);
+        glGenBuffers(1, &vbo);
+        glBindVertexArray(vao);
+        glBindBuffer(GL_ARRAY_BUFFER, vbo);
+        int stride = 0;
+        for (int n : sizes) stride += n;
+        int index = 0, offset = 0;
+        for (int n : sizes) {
+            glVertexAttribPointer(index, n, GL_FLOAT, GL_FALSE, stride * static_cast<int>(sizeof(float)),
+                                  reinterpret_cast<void*>(offset * sizeof(float)));
+            glEnableVertexAttribArray(index++);
+            offset += n;
+        }
     }
 
     ~Impl() {
