@@ -18,6 +18,8 @@ find_package(Threads REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+# Report figures (src/plot) and the work-precision benchmark's plot (Debian: libcairo2-dev).
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_compile_options(-Wall -Wextra)
 
@@ -35,7 +37,7 @@ add_custom_command(OUTPUT ${OPENDRAW_SHADER_CPP}
 add_library(opendraw_core STATIC ${OPENDRAW_SOURCES} ${OPENDRAW_SHADER_CPP})
 target_include_directories(opendraw_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(opendraw_core PUBLIC Eigen3::Eigen yaml-cpp PNG::PNG PkgConfig::OSMESA PkgConfig::LIBAV
-                      PkgConfig::FREETYPE Threads::Threads)
+                      PkgConfig::FREETYPE PkgConfig::CAIRO Threads::Threads)
 
 add_executable(opendraw src/app/main.cpp)
 target_link_libraries(opendraw PRIVATE opendraw_core)
@@ -76,29 +78,24 @@ if(OPENDRAW_STRESS_TESTS)
   gtest_discover_tests(opendraw_stress_tests PROPERTIES LABELS stress COST 5000 DISCOVERY_TIMEOUT 60)
 endif()
 
-# The work-precision benchmark draws its plot with Cairo (Debian: libcairo2-dev).
-pkg_check_modules(CAIRO IMPORTED_TARGET cairo)
-set(OPENDRAW_BENCHES bench_render_pipeline)
-if(CAIRO_FOUND)
-  add_executable(bench_work_precision EXCLUDE_FROM_ALL bench/work_precision.cpp)
-  target_include_directories(bench_work_precision PRIVATE ${CMAKE_SOURCE_DIR}/bench)
-  target_link_libraries(bench_work_precision PRIVATE opendraw_core PkgConfig::CAIRO)
-  list(APPEND OPENDRAW_BENCHES bench_work_precision)
-  # Library peers for the work-precision comparison (Debian: libboost-dev, libsundials-dev).
-  # The main build never needs them.
-  option(OPENDRAW_PEERS "Build the work-precision benchmark with Boost odeint and SUNDIALS CVODE peers" OFF)
-  if(OPENDRAW_PEERS)
-    find_package(Boost 1.74 REQUIRED)
-    find_library(SUNDIALS_CVODE sundials_cvode REQUIRED)
-    find_library(SUNDIALS_NVECSERIAL sundials_nvecserial REQUIRED)
-    find_library(SUNDIALS_SUNMATRIXBAND sundials_sunmatrixband REQUIRED)
-    find_library(SUNDIALS_SUNLINSOLBAND sundials_sunlinsolband REQUIRED)
-    target_sources(bench_work_precision PRIVATE bench/peers.cpp)
-    # Boost 1.74's ublas (rosenbrock4) uses std::allocator::construct, removed in C++20.
-    set_source_files_properties(bench/peers.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
-    target_compile_definitions(bench_work_precision PRIVATE OPENDRAW_HAVE_PEERS NDEBUG BOOST_UBLAS_NDEBUG)
-    target_link_libraries(bench_work_precision PRIVATE Boost::headers ${SUNDIALS_CVODE} ${SUNDIALS_NVECSERIAL}
-                          ${SUNDIALS_SUNMATRIXBAND} ${SUNDIALS_SUNLINSOLBAND})
-  endif()
+set(OPENDRAW_BENCHES bench_render_pipeline bench_work_precision)
+add_executable(bench_work_precision EXCLUDE_FROM_ALL bench/work_precision.cpp)
+target_include_directories(bench_work_precision PRIVATE ${CMAKE_SOURCE_DIR}/bench)
+target_link_libraries(bench_work_precision PRIVATE opendraw_core)
+# Library peers for the work-precision comparison (Debian: libboost-dev, libsundials-dev).
+# The main build never needs them.
+option(OPENDRAW_PEERS "Build the work-precision benchmark with Boost odeint and SUNDIALS CVODE peers" OFF)
+if(OPENDRAW_PEERS)
+  find_package(Boost 1.74 REQUIRED)
+  find_library(SUNDIALS_CVODE sundials_cvode REQUIRED)
+  find_library(SUNDIALS_NVECSERIAL sundials_nvecserial REQUIRED)
+  find_library(SUNDIALS_SUNMATRIXBAND sundials_sunmatrixband REQUIRED)
+  find_library(SUNDIALS_SUNLINSOLBAND sundials_sunlinsolband REQUIRED)
+  target_sources(bench_work_precision PRIVATE bench/peers.cpp)
+  # Boost 1.74's ublas (rosenbrock4) uses std::allocator::construct, removed in C++20.
+  set_source_files_properties(bench/peers.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
+  target_compile_definitions(bench_work_precision PRIVATE OPENDRAW_HAVE_PEERS NDEBUG BOOST_UBLAS_NDEBUG)
+  target_link_libraries(bench_work_precision PRIVATE Boost::headers ${SUNDIALS_CVODE} ${SUNDIALS_NVECSERIAL}
+                        ${SUNDIALS_SUNMATRIXBAND} ${SUNDIALS_SUNLINSOLBAND})
 endif()
 add_custom_target(bench DEPENDS ${OPENDRAW_BENCHES})

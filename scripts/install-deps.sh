@@ -4,11 +4,11 @@
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libyaml-cpp-dev
           libgtest-dev libgmock-dev libpng-dev libosmesa6-dev libglm-dev libavcodec-dev
-          libavformat-dev libavutil-dev libswscale-dev libfreetype-dev fonts-dejavu-core ffmpeg)
-# `--bench` adds what the benchmarks need beyond the main build: Cairo for the work-precision
-# plot, Boost odeint and SUNDIALS CVODE for the library peers.
+          libavformat-dev libavutil-dev libswscale-dev libfreetype-dev libcairo2-dev fonts-dejavu-core ffmpeg)
+# `--bench` adds what the benchmarks need beyond the main build: Boost odeint and SUNDIALS CVODE
+# for the library peers.
 if [ "${1:-}" = "--bench" ]; then
-  packages+=(libcairo2-dev libboost-dev libsundials-dev)
+  packages+=(libboost-dev libsundials-dev)
 fi
 missing=()
 for p in "${packages[@]}"; do

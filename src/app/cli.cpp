@@ -1,18 +1,48 @@
 #include "app/cli.hpp"
 
+#include <exception>
+
 namespace opendraw {
 
 const char* const kUsage =
     "usage: opendraw run SCENE.yaml [--out DIR] [--set KEY=VALUE ...] [--no-render] [--quiet]\n"
     "       opendraw validate SCENE.yaml [--set KEY=VALUE ...]\n"
+    "       opendraw sweep SWEEP.yaml [--out DIR] [--set KEY=VALUE ...] [--jobs J] [--shard I/N | --merge]\n"
+    "                                 [--render] [--quiet]\n"
     "       opendraw diff A.png B.png [--tolerance T] [--out DIFF.png]\n";
+
+namespace {
+
+int parse_count(const std::string& flag, const std::string& text, int lo, int hi) {
+    std::size_t used = 0;
+    int v = 0;
+    try {
+        v = std::stoi(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || text.empty() || v < lo || v > hi)
+        throw CliError(flag + " '" + text + "': valid: an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+}
+
+// "I/N": shard I (0-based, as SLURM_ARRAY_TASK_ID with --array=0-(N-1)) of N.
+void parse_shard(const std::string& text, CliArgs& a) {
+    const std::size_t slash = text.find('/');
+    if (slash == std::string::npos) throw CliError("--shard '" + text + "': valid: I/N with 0 <= I < N, e.g. 0/4");
+    a.shard_count = parse_count("--shard N", text.substr(slash + 1), 1, 100000);
+    a.shard_index = parse_count("--shard I", text.substr(0, slash), 0, a.shard_count - 1);
+}
+
+}  // namespace
 
 CliArgs parse_cli(int argc, const char* const* argv) {
     CliArgs a;
     if (argc < 2) throw CliError("missing command");
     a.command = argv[1];
-    if (a.command != "run" && a.command != "validate")
-        throw CliError("unknown command '" + a.command + "'; valid: run, validate, diff");
+    if (a.command != "run" && a.command != "validate" && a.command != "sweep")
+        throw CliError("unknown command '" + a.command + "'; valid: run, validate, sweep, diff");
+    const bool sweep = a.command == "sweep";
     for (int i = 2; i < argc; ++i) {
         const std::string arg = argv[i];
         auto value = [&](const std::string& flag) -> std::string {
@@ -25,11 +55,17 @@ CliArgs parse_cli(int argc, const char* const* argv) {
         else if (arg.rfind("--out=", 0) == 0) a.out_dir = arg.substr(6);
         else if (arg == "--no-render") a.no_render = true;
         else if (arg == "--quiet") a.quiet = true;
+        else if (sweep && arg == "--render") a.render = true;
+        else if (sweep && arg == "--merge") a.merge = true;
+        else if (sweep && arg == "--jobs") a.jobs = parse_count(arg, value(arg), 1, 4096);
+        else if (sweep && arg == "--shard") parse_shard(value(arg), a);
         else if (!arg.empty() && arg[0] == '-') throw CliError("unknown option '" + arg + "'");
         else if (a.scene_path.empty()) a.scene_path = arg;
         else throw CliError("unexpected argument '" + arg + "'");
     }
-    if (a.scene_path.empty()) throw CliError("missing SCENE.yaml");
+    if (a.scene_path.empty()) throw CliError(sweep ? "missing SWEEP.yaml" : "missing SCENE.yaml");
+    if (sweep && a.no_render) throw CliError("sweep runs draw no pictures unless --render is given; --no-render is not needed");
+    if (a.merge && (a.shard_count > 0 || a.jobs)) throw CliError("--merge combines finished shards; it takes no --shard or --jobs");
     if (a.command == "validate" && (a.out_dir || a.no_render))
         throw CliError("validate takes only SCENE.yaml and --set");
     return a;

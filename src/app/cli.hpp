@@ -13,12 +13,17 @@ struct CliError : std::runtime_error {
 };
 
 struct CliArgs {
-    std::string command;  // run | validate
-    std::string scene_path;
+    std::string command;  // run | validate | sweep
+    std::string scene_path;  // the sweep file for sweep
     std::optional<std::string> out_dir;
     std::vector<std::string> sets;
     bool no_render = false;
     bool quiet = false;
+    // sweep only
+    bool render = false;
+    bool merge = false;
+    std::optional<int> jobs;
+    int shard_index = 0, shard_count = 0;  // shard_count 0: the whole sweep
 };
 
 CliArgs parse_cli(int argc, const char* const* argv);

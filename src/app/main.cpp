@@ -6,6 +6,7 @@
 #include "app/cli.hpp"
 #include "app/diff.hpp"
 #include "app/run.hpp"
+#include "app/sweep.hpp"
 #include "scene/loader.hpp"
 
 int main(int argc, char** argv) {
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     try {
+        if (args.command == "sweep") return sweep_command(args);
         return args.command == "validate" ? validate_command(args) : run_command(args);
     } catch (const SceneError& e) {
         std::fprintf(stderr, "%s\n", e.what());

@@ -48,27 +48,33 @@ int run_buckling(const Scene& scene, const fs::path& dir, bool quiet) {
     return 0;
 }
 
-int run_open_draw(const Scene& scene, const fs::path& dir, bool quiet, bool render) {
+}  // namespace
+
+SigintScope::SigintScope() { std::signal(SIGINT, on_sigint); }
+SigintScope::~SigintScope() { std::signal(SIGINT, SIG_DFL); }
+
+SceneRun run_open_draw(const Scene& scene, const fs::path& dir, const SceneRunOptions& run_opts) {
+    const bool quiet = run_opts.quiet, render = run_opts.render;
     TimeseriesWriter timeseries(dir);
     ProfileWriter profiles(dir);
     RunOptions opts;
-    opts.progress = !quiet && isatty(fileno(stderr));
-    opts.cancel = &g_interrupted;
+    opts.progress = run_opts.progress && !quiet && isatty(fileno(stderr));
+    opts.cancel = &g_interrupted;  // set only inside a SigintScope
     opts.images = render && scene.outputs.any_image();
     // No picture asked for (or --no-render): no GL context, no renderer, no encoder.
     std::unique_ptr<ImageOutputs> images;
     if (opts.images) images = std::make_unique<ImageOutputs>(scene, dir);
     std::vector<Observer*> observers = {&timeseries, &profiles};
     if (images) observers.push_back(images.get());
-    std::signal(SIGINT, on_sigint);
+    observers.insert(observers.end(), run_opts.observers.begin(), run_opts.observers.end());
     const RunResult r = simulate(scene, observers, opts);
-    std::signal(SIGINT, SIG_DFL);
     if (r.status == "interrupted") {
         if (images) images->abandon();
-        std::fprintf(stderr, "interrupted at t = %.6g s; the rows so far are in %s (no summary.json written)%s\n",
-                     r.t_end_s, (dir / "timeseries.csv.partial").c_str(),
-                     fs::exists(dir / "movie.incomplete.mp4") ? "; frames so far in movie.incomplete.mp4" : "");
-        return 130;
+        if (!quiet)
+            std::fprintf(stderr, "interrupted at t = %.6g s; the rows so far are in %s (no summary.json written)%s\n",
+                         r.t_end_s, (dir / "timeseries.csv.partial").c_str(),
+                         fs::exists(dir / "movie.incomplete.mp4") ? "; frames so far in movie.incomplete.mp4" : "");
+        return {130, r};
     }
     if (images) {
         if (r.status == "diverged") images->abandon();
@@ -78,9 +84,10 @@ int run_open_draw(const Scene& scene, const fs::path& dir, bool quiet, bool rend
     profiles.commit();
     write_file_atomically(dir / "summary.json", open_draw_summary_json(scene, r));
     if (r.status == "diverged") {
-        std::fprintf(stderr, "%s: %s (status diverged, outputs in %s)\n", scene.source_file.c_str(),
-                     r.message.c_str(), dir.c_str());
-        return 3;
+        if (!quiet)
+            std::fprintf(stderr, "%s: %s (status diverged, outputs in %s)\n", scene.source_file.c_str(),
+                         r.message.c_str(), dir.c_str());
+        return {3, r};
     }
     char buf[300];
     std::snprintf(buf, sizeof buf,
@@ -102,10 +109,8 @@ int run_open_draw(const Scene& scene, const fs::path& dir, bool quiet, bool rend
     say(quiet, "wrote " + dir.string() + "/{" + files + "}");
     if (opts.images && scene.outputs.movie.enabled && scene.outputs.movie.format != MovieFormat::png)
         say(quiet, "movie: " + (dir / "movie.mp4").string());
-    return 0;
+    return {0, r};
 }
-
-}  // namespace
 
 int validate_command(const CliArgs& args) {
     const Scene scene = load_scene(args.scene_path, args.sets);
@@ -125,7 +130,11 @@ int run_command(const CliArgs& args) {
     if (fs::exists(dir / "summary.json"))
         say(args.quiet, "note: " + dir.string() + " holds a previous run; its files are replaced as this run completes");
     if (scene.experiment == Experiment::buckling) return run_buckling(scene, dir, args.quiet);
-    return run_open_draw(scene, dir, args.quiet, !args.no_render);
+    const SigintScope sigint;
+    SceneRunOptions opts;
+    opts.quiet = args.quiet;
+    opts.render = !args.no_render;
+    return run_open_draw(scene, dir, opts).exit_code;
 }
 
 }  // namespace opendraw

@@ -519,6 +519,12 @@ void Loader::read_scene(const Field& root) {
              scene_.name = f.node.Scalar();
          }},
         {"experiment", store(scene_.experiment, kExperiments)},
+        {"calibration",
+         [&](const Field& f) {
+             if (!f.node.IsScalar() || f.node.Scalar().empty())
+                 fail(f.where, f.key, "must be a short text (got " + describe(f.node) + "); valid: e.g. 'E* = 25,500 N m/kg'");
+             scene_.calibration = f.node.Scalar();
+         }},
         {"geometry", [&](const Field& f) { read_geometry(f); }},
         {"machine", [&](const Field& f) { read_machine(f); }},
         {"adhesion", [&](const Field& f) { read_adhesion(f); }},

@@ -144,6 +144,7 @@ struct Buckling {
 struct Scene {
     std::string name;         // output folder name
     std::string source_file;  // for messages
+    std::string calibration;  // the material calibration the scene uses, named in plot captions
     Experiment experiment = Experiment::open_draw;
     Geometry geometry;
     Machine machine;

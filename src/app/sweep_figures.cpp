@@ -1,0 +1,350 @@
+#include "app/sweep_figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+
+#include "app/sweep.hpp"
+#include "plot/plot.hpp"
+#include "scene/loader.hpp"
+
+namespace opendraw {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// How a quantity is shown: axis label (plot markup) and the factor from its stored unit.
+struct Axis {
+    std::string label;
+    double scale = 1;
+};
+
+Axis axis_of(const std::string& name) {
+    static const std::map<std::string, Axis> known = {
+        {"eps_T", {"total strain ε_{T} (%)", 100}},
+        {"eps_max", {"largest strain ε_{max} (%)", 100}},
+        {"phi1_deg", {"release angle φ_{1} (°)", 1}},
+        {"takeoff_deg", {"take-off angle φ (°)", 1}},
+        {"web_length_m", {"free web length (m)", 1}},
+        {"nodes", {"free nodes", 1}},
+        {"t_end_s", {"end time (s)", 1}},
+        {"eps_T_final", {"ε_{T} at the end (%)", 100}},
+        {"eps_T_max", {"largest ε_{T} (%)", 100}},
+        {"eps_T_tail_mean", {"ε_{T}, mean over the run's tail (%)", 100}},
+        {"eps_max_peak", {"peak strain ε_{max} (%)", 100}},
+        {"phi1_deg_final", {"release angle φ_{1} at the end (°)", 1}},
+        {"phi1_deg_tail_mean", {"φ_{1}, mean over the run's tail (°)", 1}},
+        {"takeoff_deg_final", {"take-off angle φ at the end (°)", 1}},
+        {"web_length_m_final", {"free web length at the end (m)", 1}},
+        {"web_length_m_max", {"longest free web (m)", 1}},
+        {"nodes_final", {"free nodes at the end", 1}},
+        {"releases", {"releases", 1}},
+        {"break_time_s", {"break time (s)", 1}},
+        {"machine.speed_m_per_min", {"machine speed v_{2} (m/min)", 1}},
+        {"machine.draw", {"draw (%)", 100}},
+        {"web.youngs_modulus_Pa", {"Young's modulus E (10^{7} Pa)", 1e-7}},
+        {"web.density_kg_per_m3", {"density ρ (kg/m^{3})", 1}},
+        {"web.viscosity_m2_per_s", {"viscosity ν (m^{2}/s)", 1}},
+        {"adhesion.roll1_J_per_m2", {"adhesion W_{a}' of roll 1 (J/m^{2})", 1}},
+        {"numerics.nodes", {"nodes N", 1}},
+    };
+    const auto it = known.find(name);
+    return it == known.end() ? Axis{name, 1} : it->second;
+}
+
+std::string fmt(const char* format, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, v);
+    return buf;
+}
+
+// "25,500": thousands separated, as the paper prints E*.
+std::string thousands(double v) {
+    std::string digits = fmt("%.0f", v);
+    for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3) digits.insert(i, ",");
+    return digits;
+}
+
+bool swept(const Sweep& sweep, const std::string& key) {
+    return std::find(sweep.keys.begin(), sweep.keys.end(), key) != sweep.keys.end();
+}
+
+// The caption's closing sentences: which runs are drawn, and the material they share.
+std::string context(const Sweep& sweep, const Scene& scene, std::size_t runs_drawn) {
+    std::string out;
+    if (runs_drawn > 1) {
+        out += std::to_string(runs_drawn) + " runs";
+        if (runs_drawn <= 8) {
+            out += ": ";
+            for (std::size_t i = 0; i < sweep.runs.size() && i < runs_drawn; ++i)
+                out += (i ? "; " : "") + sweep.runs[i].label;
+        } else {
+            out += " over ";
+            for (std::size_t i = 0; i < sweep.keys.size(); ++i) out += (i ? " × " : "") + axis_of(sweep.keys[i]).label;
+        }
+        out += ". ";
+    }
+    const WebMaterial& w = scene.web;
+    if (!swept(sweep, "web.youngs_modulus_Pa"))
+        out += "Material: E = " + fmt("%.1f", w.youngs_modulus_Pa / 1e7) + "×10^{7} Pa (E* = E/ρ = " +
+               thousands(w.youngs_modulus_Pa / w.density_kg_per_m3) + " N m/kg)" +
+               (scene.calibration.empty() ? "" : ", calibration \"" + scene.calibration + "\"") + "; ";
+    out += "ν = " + fmt("%g", w.viscosity_m2_per_s) + " m^{2}/s, ρ = " + fmt("%g", w.density_kg_per_m3) +
+           " kg/m^{3}, T = " + fmt("%g", w.thickness_m * 1e6) + " µm";
+    if (!swept(sweep, "numerics.nodes")) out += ", N = " + std::to_string(scene.numerics.nodes);
+    if (!swept(sweep, "machine.speed_m_per_min")) out += ", v_{2} = " + fmt("%g", scene.machine.speed_m_per_s * 60) + " m/min";
+    if (!swept(sweep, "machine.draw")) out += ", draw " + fmt("%g", scene.machine.draw * 100) + " %";
+    return out + ". Sweep " + sweep.source_file + ".";
+}
+
+std::string caption(const SweepPlot& p, const Sweep& sweep, const Scene& scene, std::size_t runs_drawn) {
+    return (p.caption.empty() ? "" : p.caption + " ") + context(sweep, scene, runs_drawn);
+}
+
+// At most ~2 points per output column: the min and max of each bucket, so that peaks survive.
+void decimate(std::vector<double>& x, std::vector<double>& y, std::size_t buckets = 2000) {
+    if (x.size() <= 2 * buckets) return;
+    std::vector<double> xo, yo;
+    const std::size_t per = (x.size() + buckets - 1) / buckets;
+    for (std::size_t b = 0; b < x.size(); b += per) {
+        const std::size_t e = std::min(x.size(), b + per);
+        const auto [lo, hi] = std::minmax_element(y.begin() + b, y.begin() + e);
+        for (auto it : {std::min(lo, hi), std::max(lo, hi)}) xo.push_back(x[it - y.begin()]), yo.push_back(*it);
+    }
+    x.swap(xo), y.swap(yo);
+}
+
+std::vector<double> column(const Table& t, const std::string& name, double scale = 1) {
+    std::vector<double> out;
+    for (std::size_t r = 0; r < t.rows.size(); ++r) out.push_back(t.number(r, name).value_or(NAN) * scale);
+    return out;
+}
+
+std::vector<plot::HLine> strain_lines(const std::string& y, const Scene& scene) {
+    if (!y.starts_with("eps")) return {};
+    return {{scene.machine.draw * 100, "draw"}, {scene.web.break_strain * 100, "break strain"}};
+}
+
+plot::Figure overlay(const SweepPlot& p, const Sweep& sweep, const fs::path& dir, const Scene& scene) {
+    const Axis a = axis_of(p.y.front());
+    plot::Panel panel;
+    panel.title = p.title;
+    panel.xlabel = "time t (s)";
+    panel.ylabel = a.label;
+    panel.hlines = strain_lines(p.y.front(), scene);
+    panel.legend = plot::Panel::LegendPos::top_left;
+    for (const SweepRun& run : sweep.runs) {
+        const Table ts = read_table(sweep_run_dir(sweep, dir, run.index) / "timeseries.csv");
+        plot::Series s;
+        s.label = run.label;
+        s.line_width_pt = 1.2;
+        const std::vector<double> t = column(ts, "t_s"), y = column(ts, p.y.front(), a.scale);
+        for (std::size_t i = 0; i < t.size(); ++i)
+            if (t[i] >= p.t_min_s && (p.t_max_s < 0 || t[i] <= p.t_max_s)) s.x.push_back(t[i]), s.y.push_back(y[i]);
+        decimate(s.x, s.y);
+        panel.series.push_back(std::move(s));
+    }
+    if (p.t_max_s > 0) panel.xrange = std::pair{p.t_min_s, p.t_max_s};
+    plot::Figure fig;
+    fig.panels = {panel};
+    fig.caption = caption(p, sweep, scene, sweep.runs.size());
+    return fig;
+}
+
+// Least-squares quadratic through the finite points, evaluated on a fine grid.
+plot::Series quadratic_fit(const std::vector<double>& x, const std::vector<double>& y, double x_min) {
+    std::vector<double> xs, ys;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (std::isfinite(x[i]) && std::isfinite(y[i]) && x[i] >= x_min) xs.push_back(x[i]), ys.push_back(y[i]);
+    plot::Series s;
+    s.label = "quadratic fit";
+    s.style = plot::Style::dashed;
+    s.colour = 7;
+    s.line_width_pt = 1;
+    if (xs.size() < 3) return s;
+    const double x0 = xs.front(), span = std::max(1e-300, xs.back() - x0);
+    Eigen::MatrixXd A(xs.size(), 3);
+    Eigen::VectorXd b(xs.size());
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+        const double u = (xs[i] - x0) / span;  // scaled for conditioning
+        A.row(i) << 1, u, u * u;
+        b(i) = ys[i];
+    }
+    const Eigen::Vector3d c = A.colPivHouseholderQr().solve(b);
+    for (int k = 0; k <= 100; ++k) {
+        const double u = k / 100.0;
+        s.x.push_back(x0 + u * span), s.y.push_back(c(0) + c(1) * u + c(2) * u * u);
+    }
+    return s;
+}
+
+plot::Figure versus(const SweepPlot& p, const Sweep& sweep, const Table& table, const Scene& scene) {
+    const Axis ax = axis_of(p.x);
+    const std::vector<double> x = column(table, p.x, ax.scale);
+    // Runs that share the other swept keys' values form one series.
+    std::map<std::string, std::vector<std::size_t>> groups;
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+        std::string rest;
+        for (const std::string& k : sweep.keys)
+            if (k != p.x) rest += (rest.empty() ? "" : ", ") + k.substr(k.rfind('.') + 1) + " = " + table.rows[r][table.column(k)];
+        groups[rest].push_back(r);
+    }
+    plot::Figure fig;
+    const char letters[] = "abcdefgh";
+    for (std::size_t i = 0; i < p.y.size(); ++i) {
+        const Axis ay = axis_of(p.y[i]);
+        const std::vector<double> y = column(table, p.y[i], ay.scale);
+        plot::Panel panel;
+        panel.title = p.y.size() > 1 ? std::string("(") + letters[i % 8] + ")" + (i == 0 && !p.title.empty() ? " " + p.title : "")
+                                     : p.title;
+        panel.xlabel = ax.label;
+        panel.ylabel = ay.label;
+        panel.hlines = strain_lines(p.y[i], scene);
+        panel.legend = plot::Panel::LegendPos::top_left;
+        for (const auto& [name, rows] : groups) {
+            plot::Series s;
+            s.label = name;
+            s.style = plot::Style::line_markers;
+            s.marker = plot::Marker::square;
+            for (std::size_t r : rows) s.x.push_back(x[r]), s.y.push_back(y[r]);
+            if (std::find(p.fit_quadratic.begin(), p.fit_quadratic.end(), p.y[i]) != p.fit_quadratic.end()) {
+                s.style = plot::Style::markers;
+                panel.series.push_back(quadratic_fit(s.x, s.y, p.fit_x_min * ax.scale));
+            }
+            panel.series.push_back(std::move(s));
+        }
+        fig.panels.push_back(std::move(panel));
+    }
+    fig.panel_height_pt = p.y.size() > 1 ? 200 : 260;
+    fig.caption = caption(p, sweep, scene, table.rows.size());
+    return fig;
+}
+
+// The last profile file a run wrote (profile_<t>.csv with the largest t).
+fs::path last_profile(const fs::path& run_dir) {
+    fs::path best;
+    double best_t = -1;
+    for (const auto& e : fs::directory_iterator(run_dir)) {
+        const std::string f = e.path().filename().string();
+        if (!f.starts_with("profile_") || !f.ends_with(".csv")) continue;
+        const double t = std::strtod(f.c_str() + 8, nullptr);
+        if (t > best_t) best_t = t, best = e.path();
+    }
+    if (best.empty()) throw std::runtime_error(run_dir.string() + ": no profile_<t>.csv; the scene needs outputs.profiles_at_s");
+    return best;
+}
+
+plot::Figure profile(const SweepPlot& p, const Sweep& sweep, const fs::path& dir, const std::vector<Scene>& scenes) {
+    const struct {
+        const char* column;
+        const char* label;
+        double scale;
+    } q = p.quantity == "strain"        ? decltype(q){"strain", "strain ε (%)", 100}
+          : p.quantity == "strain_rate" ? decltype(q){"strain_rate_per_s", "strain rate dε/dt (1/s)", 1}
+                                        : decltype(q){"curvature_per_m", "curvature κ (1/m)", 1};
+    plot::Figure fig;
+    const char letters[] = "abcdefgh";
+    for (const SweepRun& run : sweep.runs) {
+        const Scene& sc = scenes[run.index];
+        const Table prof = read_table(last_profile(sweep_run_dir(sweep, dir, run.index)));
+        plot::Panel panel;
+        panel.title = (sweep.runs.size() > 1 ? std::string("(") + letters[run.index % 8] + ") " : std::string()) + run.label;
+        panel.xlabel = "arc length from the release point x (m)";
+        panel.ylabel = q.label;
+        panel.legend = p.quantity == "strain" ? plot::Panel::LegendPos::bottom_right : plot::Panel::LegendPos::top_right;
+        plot::Series model;
+        model.label = "particle model, N = " + std::to_string(sc.numerics.nodes) + " (per bond)";
+        model.x = column(prof, "s_m");
+        model.y = column(prof, q.column, q.scale);
+        model.style = sc.numerics.nodes <= 60 ? plot::Style::line_markers : plot::Style::line;
+        model.colour = 0;
+        model.marker_size_pt = 4;
+        // P18 on the profile's own free length (the last bond's far end).
+        const double v2 = sc.machine.speed_m_per_s, v1 = v2 / (1 + sc.machine.draw);
+        const double k = (sc.web.youngs_modulus_Pa / sc.web.density_kg_per_m3 - v2 * v2) / (sc.web.viscosity_m2_per_s * v2);
+        const std::vector<double> s = model.x;
+        const double length = s.empty() ? 0 : s.back() + (s.size() > 1 ? 0.5 * (s.back() - s[s.size() - 2]) : 0);
+        if (p.quantity != "curvature" && length > 0) {
+            plot::Series law;
+            law.label = "continuum law P18";
+            law.colour = 7;
+            law.line_width_pt = 1;
+            law.marker_size_pt = 4;
+            law.hollow_markers = true;
+            law.style = sc.numerics.nodes > 60 ? plot::Style::markers : plot::Style::dashed;
+            law.marker = plot::Marker::square;
+            const int points = sc.numerics.nodes > 60 ? 40 : 200;
+            for (int i = 0; i <= points; ++i) {
+                const double x = length * i / points;
+                const double denom = 1 - std::exp(-k * length);
+                law.x.push_back(x);
+                law.y.push_back(p.quantity == "strain" ? 100 * sc.machine.draw * (1 - std::exp(-k * x)) / denom
+                                                       : k * (v2 - v1) * std::exp(-k * x) / denom);
+            }
+            panel.series.push_back(std::move(law));
+        }
+        panel.series.insert(panel.series.begin(), std::move(model));
+        fig.panels.push_back(std::move(panel));
+    }
+    fig.panel_height_pt = sweep.runs.size() > 1 ? 220 : 260;
+    fig.caption = caption(p, sweep, scenes.front(), sweep.runs.size());
+    return fig;
+}
+
+plot::Figure status_map(const SweepPlot& p, const Sweep& sweep, const Table& table, const Scene& scene) {
+    const Axis ax = axis_of(p.x), ay = axis_of(p.y_key);
+    const std::vector<double> x = column(table, p.x, ax.scale), y = column(table, p.y_key, ay.scale);
+    plot::Map m;
+    m.xlabel = ax.label;
+    m.ylabel = ay.label;
+    m.title = p.title;
+    for (double v : x) if (std::find(m.x.begin(), m.x.end(), v) == m.x.end()) m.x.push_back(v);
+    for (double v : y) if (std::find(m.y.begin(), m.y.end(), v) == m.y.end()) m.y.push_back(v);
+    std::sort(m.x.begin(), m.x.end());
+    std::sort(m.y.begin(), m.y.end());
+    const std::vector<std::string> statuses = {"steady", "transient", "break", "diverged", "completed"};
+    m.categories = {{"steady", plot::palette(2)}, {"transient", plot::palette(4)}, {"break (ε_{max} > break strain)", plot::palette(1)},
+                    {"diverged", {0.1, 0.1, 0.1}}, {"completed (too short to tell)", {0.6, 0.6, 0.6}}};
+    m.cell.assign(m.x.size() * m.y.size(), -1);
+    m.annotations.assign(m.cell.size(), "");
+    const int status_col = table.column("status");
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+        const std::size_t ix = std::find(m.x.begin(), m.x.end(), x[r]) - m.x.begin();
+        const std::size_t iy = std::find(m.y.begin(), m.y.end(), y[r]) - m.y.begin();
+        const auto it = std::find(statuses.begin(), statuses.end(), table.rows[r][status_col]);
+        m.cell[iy * m.x.size() + ix] = it == statuses.end() ? -1 : static_cast<int>(it - statuses.begin());
+        if (const auto e = table.number(r, "eps_T_tail_mean")) m.annotations[iy * m.x.size() + ix] = fmt("%.2f", *e * 100);
+    }
+    plot::Figure fig;
+    fig.map = m;
+    fig.caption = "Cell text: mean ε_{T} (%) over the run's tail (its last tenth). " + caption(p, sweep, scene, table.rows.size());
+    return fig;
+}
+
+}  // namespace
+
+std::vector<fs::path> draw_sweep_figures(const Sweep& sweep, const fs::path& dir, const Table& table) {
+    if (sweep.plots.empty()) return {};
+    std::vector<Scene> scenes;
+    for (const SweepRun& run : sweep.runs) scenes.push_back(load_scene(sweep.scene_path, run.sets));
+    std::vector<fs::path> written;
+    for (const SweepPlot& p : sweep.plots) {
+        plot::Figure fig;
+        switch (p.kind) {
+            case SweepPlotKind::overlay: fig = overlay(p, sweep, dir, scenes.front()); break;
+            case SweepPlotKind::versus: fig = versus(p, sweep, table, scenes.front()); break;
+            case SweepPlotKind::profile: fig = profile(p, sweep, dir, scenes); break;
+            case SweepPlotKind::map: fig = status_map(p, sweep, table, scenes.front()); break;
+        }
+        plot::write_figure(fig, dir / p.name);
+        written.push_back(dir / (p.name + ".png"));
+    }
+    return written;
+}
+
+}  // namespace opendraw

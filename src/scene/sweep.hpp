@@ -1,0 +1,48 @@
+// A sweep file: one scene run many times with different `--set` overrides (a list or a grid), and
+// the figures drawn from the runs. Only scene/sweep_loader.cpp builds it from YAML.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace opendraw {
+
+struct SweepRun {
+    int index = 0;                  // position in the sweep, 0-based; names the run folder
+    std::string label;              // legend text
+    std::vector<std::string> sets;  // "dotted.key=value", the sweep's common ones first
+    std::vector<std::string> values;  // the swept keys' values, in Sweep::keys order
+};
+
+enum class SweepPlotKind {
+    overlay,  // y(t) of every run on one set of axes
+    versus,   // one point per run: y against a swept key, one panel per y
+    profile,  // a profile quantity along the web, one panel per run, with the continuum law P18
+    map,      // status over two swept keys as a coloured map
+};
+
+struct SweepPlot {
+    SweepPlotKind kind = SweepPlotKind::overlay;
+    std::string name;              // file stem in the output folder: <name>.svg and <name>.png
+    std::string x;                 // versus, map: a swept key; map also needs y_key
+    std::string y_key;             // map: the second swept key
+    std::vector<std::string> y;    // overlay: a timeseries column; versus: table columns
+    std::vector<std::string> fit_quadratic;  // versus: the y columns that get a least-squares quadratic
+    double fit_x_min = -1e300;                // versus: the fit uses the points with x at or above this
+    std::string quantity;          // profile: strain | strain_rate | curvature
+    std::string title;
+    std::string caption;           // the author's words; the run list and the material are appended
+    double t_min_s = 0, t_max_s = -1;  // overlay: time window (t_max < 0: whole run)
+};
+
+struct Sweep {
+    std::string name;          // output folder renders/<name>/
+    std::string source_file;   // for messages
+    std::string scene_path;    // resolved against the sweep file's folder
+    std::vector<std::string> keys;  // the swept keys (grid axes, or the keys the list items set)
+    std::vector<SweepRun> runs;
+    std::vector<SweepPlot> plots;
+    int jobs = 0;              // parallel runs; 0 = the number of cores
+};
+
+}  // namespace opendraw

@@ -1,0 +1,286 @@
+// Sweep loader. Like the scene loader, each map lists its valid keys, and every message names the
+// sweep file, the line and the key.
+#include "scene/sweep_loader.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <map>
+#include <set>
+#include <thread>
+
+#include "scene/loader.hpp"
+
+namespace opendraw {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::string_view kKinds[] = {"overlay", "versus", "profile", "map"};
+constexpr std::string_view kQuantities[] = {"strain", "strain_rate", "curvature"};
+constexpr int kMaxRuns = 100000;
+
+std::string join(const auto& words, std::string_view sep) {
+    std::string out;
+    for (const auto& w : words) out += (out.empty() ? "" : std::string(sep)) + std::string(w);
+    return out;
+}
+
+class SweepReader {
+public:
+    explicit SweepReader(std::string file) : file_(std::move(file)) {}
+
+    [[noreturn]] void fail(const YAML::Node& node, const std::string& key, const std::string& text) const {
+        std::string at = file_ + ":";
+        if (node.IsDefined() && !node.Mark().is_null()) at += std::to_string(node.Mark().line + 1) + ":";
+        throw SceneError(at + key + ": " + text);
+    }
+
+    YAML::Node parse() const {
+        std::ifstream in(file_, std::ios::binary);
+        std::error_code ignored;
+        if (!in || fs::is_directory(file_, ignored)) throw SceneError(file_ + ": cannot read sweep file");
+        const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        try {
+            YAML::Node root = YAML::Load(text);
+            if (!root.IsMap()) fail(root, "(document)", "must be a map; valid: keys name, scene, set, runs|grid, jobs, plots");
+            return root;
+        } catch (const YAML::Exception& e) {
+            if (e.mark.is_null()) throw SceneError(file_ + ": YAML syntax error: " + e.msg);
+            throw SceneError(file_ + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                             ": YAML syntax error: " + e.msg);
+        }
+    }
+
+    // Calls read(key, value) for each entry; unknown or duplicate keys are errors.
+    void map(const YAML::Node& node, const std::string& where, std::initializer_list<std::string_view> valid,
+             const std::function<void(const std::string&, const YAML::Node&)>& read) const {
+        if (!node.IsMap()) fail(node, where, "must be a map; valid: keys " + join(valid, ", "));
+        std::set<std::string> seen;
+        for (const auto& entry : node) {
+            const std::string name = entry.first.Scalar();
+            const std::string key = where.empty() ? name : where + "." + name;
+            if (std::find(valid.begin(), valid.end(), name) == valid.end())
+                fail(entry.first, key, "unknown key; valid: " + join(valid, ", "));
+            if (!seen.insert(name).second) fail(entry.first, key, "duplicate key; valid: each key once");
+            read(key, entry.second);
+        }
+    }
+
+    std::string scalar(const YAML::Node& node, const std::string& key) const {
+        if (!node.IsScalar() || node.Scalar().empty()) fail(node, key, "must be a single value; valid: a number, word or string");
+        return node.Scalar();
+    }
+
+    std::vector<std::string> words(const YAML::Node& node, const std::string& key) const {
+        if (node.IsScalar()) return {scalar(node, key)};
+        if (!node.IsSequence() || node.size() == 0) fail(node, key, "must be a word or a non-empty list of words");
+        std::vector<std::string> out;
+        for (std::size_t i = 0; i < node.size(); ++i) out.push_back(scalar(node[i], key + "." + std::to_string(i)));
+        return out;
+    }
+
+    // "key: value" pairs of a `set:` map, as "key=value" in file order.
+    std::vector<std::pair<std::string, std::string>> sets(const YAML::Node& node, const std::string& key) const {
+        if (!node.IsMap()) fail(node, key, "must be a map of dotted scene keys to values, e.g. {machine.speed_m_per_min: 1600}");
+        std::vector<std::pair<std::string, std::string>> out;
+        for (const auto& entry : node) out.emplace_back(entry.first.Scalar(), scalar(entry.second, key + "." + entry.first.Scalar()));
+        return out;
+    }
+
+    double number(const YAML::Node& node, const std::string& key, double lo) const {
+        try {
+            const double v = node.as<double>();
+            if (std::isfinite(v) && v >= lo) return v;
+        } catch (const YAML::Exception&) {
+        }
+        fail(node, key, "must be a finite number >= " + std::to_string(lo) + "; valid: >= " + std::to_string(lo));
+    }
+
+    SweepPlot plot(const YAML::Node& node, const std::string& key) const {
+        SweepPlot p;
+        std::string kind;
+        YAML::Node y_node;
+        map(node, key, {"kind", "name", "x", "y", "fit_quadratic", "fit_x_min", "quantity", "title", "caption", "t_min_s", "t_max_s"},
+            [&](const std::string& k, const YAML::Node& v) {
+                const std::string leaf = k.substr(k.rfind('.') + 1);
+                if (leaf == "kind") kind = scalar(v, k);
+                else if (leaf == "name") p.name = scalar(v, k);
+                else if (leaf == "x") p.x = scalar(v, k);
+                else if (leaf == "y") y_node.reset(v), p.y = words(v, k);
+                else if (leaf == "fit_quadratic") p.fit_quadratic = words(v, k);
+                else if (leaf == "fit_x_min") p.fit_x_min = number(v, k, -1e300);
+                else if (leaf == "quantity") p.quantity = scalar(v, k);
+                else if (leaf == "title") p.title = scalar(v, k);
+                else if (leaf == "caption") p.caption = scalar(v, k);
+                else if (leaf == "t_min_s") p.t_min_s = number(v, k, 0);
+                else p.t_max_s = number(v, k, 0);
+            });
+        const auto kind_it = std::find(std::begin(kKinds), std::end(kKinds), kind);
+        if (kind_it == std::end(kKinds)) fail(node, key + ".kind", "unknown or missing plot kind '" + kind + "'; valid: " + join(kKinds, " | "));
+        p.kind = static_cast<SweepPlotKind>(kind_it - std::begin(kKinds));
+        if (p.name.empty()) fail(node, key + ".name", "missing; valid: a file stem such as fig13_eps_T");
+        const auto need_y = [&](const auto& columns) {
+            if (p.y.empty()) fail(node, key + ".y", "missing; valid: " + join(columns, ", "));
+            for (const std::string& y : p.y)
+                if (std::find(columns.begin(), columns.end(), y) == columns.end())
+                    fail(y_node, key + ".y", "unknown column '" + y + "'; valid: " + join(columns, ", "));
+        };
+        const auto need_key = [&](const std::string& k, const std::string& which) {
+            if (std::find(keys_.begin(), keys_.end(), k) == keys_.end())
+                fail(node, key + "." + which, "'" + k + "' is not a swept key; valid: " + join(keys_, ", "));
+        };
+        switch (p.kind) {
+            case SweepPlotKind::overlay:
+                need_y(kOverlayColumns);
+                if (p.y.size() != 1) fail(y_node, key + ".y", "an overlay draws one column; valid: one of " + join(kOverlayColumns, ", "));
+                break;
+            case SweepPlotKind::versus:
+                need_key(p.x, "x");
+                need_y(kSweepValueColumns);
+                for (const std::string& f : p.fit_quadratic)
+                    if (std::find(p.y.begin(), p.y.end(), f) == p.y.end())
+                        fail(node, key + ".fit_quadratic", "'" + f + "' is not among y; valid: " + join(p.y, ", "));
+                break;
+            case SweepPlotKind::profile:
+                if (std::find(std::begin(kQuantities), std::end(kQuantities), p.quantity) == std::end(kQuantities))
+                    fail(node, key + ".quantity", "unknown or missing quantity '" + p.quantity + "'; valid: " + join(kQuantities, " | "));
+                break;
+            case SweepPlotKind::map:
+                need_key(p.x, "x");
+                if (p.y.size() != 1) fail(node, key + ".y", "a map needs one second swept key; valid: " + join(keys_, ", "));
+                p.y_key = p.y.front();
+                p.y.clear();
+                need_key(p.y_key, "y");
+                if (p.y_key == p.x) fail(node, key + ".y", "must differ from x; valid: " + join(keys_, ", "));
+                break;
+        }
+        return p;
+    }
+
+    Sweep read(const std::vector<std::string>& extra_sets) {
+        const YAML::Node root = parse();
+        Sweep s;
+        s.source_file = file_;
+        std::vector<std::pair<std::string, std::string>> common;
+        YAML::Node runs, grid, plots, scene_node;
+        bool have_runs = false, have_grid = false, have_plots = false;
+        map(root, "", {"name", "scene", "set", "runs", "grid", "jobs", "plots"}, [&](const std::string& k, const YAML::Node& v) {
+            if (k == "name") s.name = scalar(v, k);
+            else if (k == "scene") scene_node.reset(v), s.scene_path = scalar(v, k);
+            else if (k == "set") common = sets(v, k);
+            else if (k == "runs") runs.reset(v), have_runs = true;
+            else if (k == "grid") grid.reset(v), have_grid = true;
+            else if (k == "jobs") s.jobs = static_cast<int>(number(v, k, 0));
+            else plots.reset(v), have_plots = true;
+        });
+        if (s.scene_path.empty()) fail(root, "scene", "missing; valid: a scene file, relative to the sweep file");
+        s.scene_path = (fs::path(file_).parent_path() / s.scene_path).lexically_normal().string();
+        if (s.name.empty()) s.name = fs::path(file_).stem().string();
+        if (s.name.ends_with(".sweep")) s.name.resize(s.name.size() - 6);
+        if (have_runs == have_grid) fail(root, "runs", "give exactly one of runs (a list) and grid (a map of lists)");
+
+        std::vector<std::vector<std::pair<std::string, std::string>>> run_sets;
+        std::vector<std::string> labels;
+        std::vector<YAML::Node> run_nodes;
+        if (have_grid) {
+            std::vector<std::vector<std::string>> axes;
+            if (!grid.IsMap() || grid.size() == 0) fail(grid, "grid", "must be a map of dotted scene keys to lists of values");
+            for (const auto& entry : grid) {
+                s.keys.push_back(entry.first.Scalar());
+                axes.push_back(words(entry.second, "grid." + entry.first.Scalar()));
+            }
+            std::size_t total = 1;
+            for (const auto& a : axes) total *= a.size();
+            if (total > kMaxRuns) fail(grid, "grid", "too many runs (" + std::to_string(total) + "); valid: at most " + std::to_string(kMaxRuns));
+            // The first key varies slowest, as in nested loops written in file order.
+            for (std::size_t n = 0; n < total; ++n) {
+                std::vector<std::pair<std::string, std::string>> one;
+                std::string label;
+                std::size_t rest = n;
+                for (std::size_t a = axes.size(); a-- > 0;) {
+                    one.emplace(one.begin(), s.keys[a], axes[a][rest % axes[a].size()]);
+                    rest /= axes[a].size();
+                }
+                for (const auto& [k, v] : one) label += (label.empty() ? "" : ", ") + k.substr(k.rfind('.') + 1) + " = " + v;
+                run_sets.push_back(one);
+                labels.push_back(label);
+                run_nodes.push_back(grid);
+            }
+        } else {
+            if (!runs.IsSequence() || runs.size() == 0) fail(runs, "runs", "must be a non-empty list of {label, set}");
+            for (std::size_t i = 0; i < runs.size(); ++i) {
+                const std::string key = "runs." + std::to_string(i);
+                std::vector<std::pair<std::string, std::string>> one;
+                std::string label;
+                map(runs[i], key, {"label", "set"}, [&](const std::string& k, const YAML::Node& v) {
+                    if (k.ends_with(".label")) label = scalar(v, k);
+                    else one = sets(v, k);
+                });
+                for (const auto& [k, v] : one)
+                    if (std::find(s.keys.begin(), s.keys.end(), k) == s.keys.end()) s.keys.push_back(k);
+                if (label.empty())
+                    for (const auto& [k, v] : one) label += (label.empty() ? "" : ", ") + k.substr(k.rfind('.') + 1) + " = " + v;
+                run_sets.push_back(one);
+                labels.push_back(label.empty() ? "run " + std::to_string(i) : label);
+                run_nodes.push_back(runs[i]);
+            }
+        }
+        for (const std::string& k : s.keys)
+            if (std::any_of(common.begin(), common.end(), [&](const auto& c) { return c.first == k; }))
+                fail(root, "set." + k, "is also swept; valid: a key either in set or swept, not both");
+
+        for (std::size_t i = 0; i < run_sets.size(); ++i) {
+            SweepRun r;
+            r.index = static_cast<int>(i);
+            r.label = labels[i];
+            for (const auto& [k, v] : common) r.sets.push_back(k + "=" + v);
+            for (const auto& [k, v] : run_sets[i]) r.sets.push_back(k + "=" + v);
+            r.sets.insert(r.sets.end(), extra_sets.begin(), extra_sets.end());
+            for (const std::string& k : s.keys) {
+                const auto it = std::find_if(run_sets[i].begin(), run_sets[i].end(), [&](const auto& kv) { return kv.first == k; });
+                r.values.push_back(it == run_sets[i].end() ? "" : it->second);
+            }
+            Experiment experiment = Experiment::open_draw;
+            try {
+                experiment = load_scene(s.scene_path, r.sets).experiment;
+            } catch (const SceneError& e) {
+                const std::string where = have_grid ? "grid" : "runs." + std::to_string(i);
+                fail(run_nodes[i], where, "run " + std::to_string(i) + " (" + r.label + ") does not load: " + e.what());
+            }
+            if (experiment != Experiment::open_draw)
+                fail(scene_node, "scene", "is not an open-draw scene; valid: sweeps run experiment open_draw");
+            s.runs.push_back(std::move(r));
+        }
+
+        keys_ = s.keys;
+        if (have_plots) {
+            if (!plots.IsSequence()) fail(plots, "plots", "must be a list of plots");
+            std::set<std::string> names;
+            for (std::size_t i = 0; i < plots.size(); ++i) {
+                s.plots.push_back(plot(plots[i], "plots." + std::to_string(i)));
+                if (!names.insert(s.plots.back().name).second)
+                    fail(plots[i], "plots." + std::to_string(i) + ".name", "duplicate plot name; valid: one file stem per plot");
+            }
+        }
+        if (s.jobs == 0) s.jobs = std::max(1u, std::thread::hardware_concurrency());
+        return s;
+    }
+
+private:
+    std::string file_;
+    std::vector<std::string> keys_;
+};
+
+}  // namespace
+
+Sweep load_sweep(const std::string& path, const std::vector<std::string>& extra_sets) {
+    return SweepReader(path).read(extra_sets);
+}
+
+}  // namespace opendraw
