@@ -6,7 +6,7 @@ namespace opendraw {
 
 const char* const kUsage =
     "usage: opendraw run SCENE.yaml [--out DIR] [--set KEY=VALUE ...] [--no-render] [--quiet]\n"
-    "       opendraw validate SCENE.yaml [--set KEY=VALUE ...]\n"
+    "       opendraw validate SCENE.yaml|SWEEP.sweep.yaml [--set KEY=VALUE ...]\n"
     "       opendraw sweep SWEEP.yaml [--out DIR] [--set KEY=VALUE ...] [--jobs J] [--shard I/N | --merge]\n"
     "                                 [--render] [--quiet]\n"
     "       opendraw diff A.png B.png [--tolerance T] [--out DIFF.png]\n";

@@ -15,6 +15,7 @@
 #include "observe/summary.hpp"
 #include "observe/writers.hpp"
 #include "scene/loader.hpp"
+#include "scene/sweep_loader.hpp"
 #include "sim/simulation.hpp"
 
 namespace opendraw {
@@ -113,12 +114,22 @@ SceneRun run_open_draw(const Scene& scene, const fs::path& dir, const SceneRunOp
 }
 
 int validate_command(const CliArgs& args) {
+    if (args.scene_path.ends_with(".sweep.yaml")) {
+        const Sweep sweep = load_sweep(args.scene_path, args.sets);
+        std::printf("%s: ok (sweep '%s', %zu runs of %s)\n", args.scene_path.c_str(), sweep.name.c_str(), sweep.runs.size(),
+                    sweep.scene_path.c_str());
+        return 0;
+    }
     const Scene scene = load_scene(args.scene_path, args.sets);
     std::printf("%s: ok (scene '%s')\n", args.scene_path.c_str(), scene.name.c_str());
     return 0;
 }
 
 int run_command(const CliArgs& args) {
+    if (args.scene_path.ends_with(".sweep.yaml")) {
+        std::fprintf(stderr, "%s: a sweep file; valid: opendraw sweep %s\n", args.scene_path.c_str(), args.scene_path.c_str());
+        return 2;
+    }
     // Everything about the input is checked before any folder is created or touched.
     const Scene scene = load_scene(args.scene_path, args.sets);
     const fs::path dir = args.out_dir ? fs::path(*args.out_dir) : fs::path("renders") / scene.name;

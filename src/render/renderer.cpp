@@ -465,6 +465,30 @@ struct Renderer::Impl {
         colour_bar(overlay, small);
         hud(overlay, text, title, s);
         const float c[4] = {kText.r, kText.g, kText.b, 1.0f};
+        if (set.part_labels) {
+            const glm::mat4 pv = proj * view;
+            const auto to_px = [&](glm::vec3 p) {
+                const glm::vec4 q = pv * glm::vec4(p, 1.0f);
+                return glm::vec2((q.x / q.w * 0.5f + 0.5f) * set.width, (0.5f - q.y / q.w * 0.5f) * set.height);
+            };
+            const auto label = [&](const std::string& t, glm::vec3 at, float dx, float dy) {
+                const glm::vec2 p = to_px(at);
+                overlay.line(p.x, p.y, p.x + dx, p.y + dy, 1.5, kAnnotation);
+                const float x = dx < 0 ? p.x + dx - font.measure(t) - 4 : p.x + dx + 4;
+                font.layout(t, x, p.y + dy + 0.35f * font.ascender(), c, text);
+            };
+            const float r1 = static_cast<float>(geo.r1), L = static_cast<float>(geo.L);
+            const double phi1 = s.phi1_deg * kPi / 180.0;
+            const float h = static_cast<float>(0.12 * set.height);
+            // The rolls' names at the centres of their cut faces, which are always in view.
+            label("roll 1, surface speed v1", glm::vec3(0, 0, 0), -0.2f * h, -0.5f * h);
+            label("roll 2, v2 = v1 (1 + draw)", glm::vec3(L, 0, 0), -0.3f * h, -1.6f * h);
+            label("release point (adhesion lets go)",
+                  glm::vec3(r1 * std::cos(phi1), r1 * std::sin(phi1), half_w), -0.5f * h, 0.9f * h);
+            label("attach point", glm::vec3(s.x_m[s.nodes - 1], s.y_m[s.nodes - 1], half_w), 0.4f * h, 0.9f * h);
+            const int mid = s.nodes / 2;
+            label("free web: the open draw, stretched ~3 %", glm::vec3(s.x_m[mid], s.y_m[mid], half_w), 1.6f * h, 0.2f * h);
+        }
         const std::string note = "3D cutaway: " + fixed(2 * half_w, 2) + " m of the " + fixed(geo.width_m, 1) + " m web width";
         font_small.layout(note, static_cast<float>(set.width - font_small.measure(note) - 0.03 * set.height),
                           static_cast<float>(set.height - 0.03 * set.height), c, small);

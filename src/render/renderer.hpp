@@ -33,6 +33,7 @@ struct RenderSettings {
     bool node_dots = false;
     bool inset_plot = true;
     bool show_release_marker = true;
+    bool part_labels = false;  // names of the parts (rolls, release, attach, free web): teaching pictures
     std::optional<ViewBox> zoom_box;  // world box to show instead of the automatic framing
     std::string title;
 };

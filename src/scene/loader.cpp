@@ -673,6 +673,7 @@ void Loader::read_render(const Field& section) {
         {"thickness_exaggeration", store(r.thickness_exaggeration, above(0, ""))},
         {"node_dots", store(r.node_dots)},
         {"inset_plot", store(r.inset_plot)},
+        {"labels", store(r.labels)},
         {"release_marker", store(r.release_marker)},
         {"msaa_samples", [&](const Field& f) {
              if (!f.node.IsScalar() || (f.node.Scalar() != "1" && f.node.Scalar() != "4"))

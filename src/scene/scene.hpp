@@ -129,6 +129,7 @@ struct RenderOptions {
     bool node_dots = false;
     bool inset_plot = true;
     bool release_marker = true;
+    bool labels = false;  // name the parts in the picture (teaching)
     bool has_zoom_box = false;
     double zoom_box_m[4] = {0, 0, 0, 0};  // x0, y0, x1, y1
     int msaa_samples = 4;
