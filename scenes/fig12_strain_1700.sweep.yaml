@@ -12,6 +12,7 @@ plots:
   - kind: overlay
     name: fig12_eps_T
     y: eps_T
+    smooth_s: 0.05
     caption: "Fig 12 top: total strain ε_{T}(t) at 1700 m/min."
   - kind: overlay
     name: fig11_phi1

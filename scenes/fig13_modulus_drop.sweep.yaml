@@ -13,6 +13,7 @@ plots:
   - kind: overlay
     name: fig13_eps_T
     y: eps_T
+    smooth_s: 0.05
     caption: "Fig 13: total strain ε_{T}(t); E falls by 15 % at t = 5 s for 3, 4 or 5 s."
   - kind: overlay
     name: fig14_phi1

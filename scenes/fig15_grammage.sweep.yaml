@@ -17,6 +17,7 @@ plots:
   - kind: overlay
     name: fig15_eps_T
     y: eps_T
+    smooth_s: 0.05
     caption: "Fig 15: total strain ε_{T}(t); the grammage rises by 15 % during t = 5-7 s, is held, and is restored over 2 s."
   - kind: overlay
     name: fig15_phi1

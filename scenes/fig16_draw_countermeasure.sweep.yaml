@@ -9,6 +9,7 @@ plots:
   - kind: overlay
     name: fig16_eps_T
     y: eps_T
+    smooth_s: 0.05
     caption: "Fig 16: total strain ε_{T}(t) after the 5 s modulus drop of Fig 13, with the draw raised to 3.5 % at t = 15 s, 3.25 % at 25 s and 3 % again at 30 s."
   - kind: overlay
     name: fig16_phi1

@@ -12,6 +12,7 @@ plots:
   - kind: overlay
     name: fig17_eps_T
     y: eps_T
+    smooth_s: 0.05
     caption: "Fig 17: total strain ε_{T}(t) at 1400 m/min; E falls by 15 % during t = 5-10 s."
   - kind: overlay
     name: fig17_phi1

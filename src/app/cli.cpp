@@ -7,7 +7,7 @@ namespace opendraw {
 const char* const kUsage =
     "usage: opendraw run SCENE.yaml [--out DIR] [--set KEY=VALUE ...] [--no-render] [--quiet]\n"
     "       opendraw validate SCENE.yaml|SWEEP.sweep.yaml [--set KEY=VALUE ...]\n"
-    "       opendraw sweep SWEEP.yaml [--out DIR] [--set KEY=VALUE ...] [--jobs J] [--shard I/N | --merge]\n"
+    "       opendraw sweep SWEEP.yaml [--out DIR] [--set KEY=VALUE ...] [--jobs J] [--shard I/N | --merge | --plots-only]\n"
     "                                 [--render] [--quiet]\n"
     "       opendraw diff A.png B.png [--tolerance T] [--out DIFF.png]\n";
 
@@ -57,6 +57,7 @@ CliArgs parse_cli(int argc, const char* const* argv) {
         else if (arg == "--quiet") a.quiet = true;
         else if (sweep && arg == "--render") a.render = true;
         else if (sweep && arg == "--merge") a.merge = true;
+        else if (sweep && arg == "--plots-only") a.plots_only = true;
         else if (sweep && arg == "--jobs") a.jobs = parse_count(arg, value(arg), 1, 4096);
         else if (sweep && arg == "--shard") parse_shard(value(arg), a);
         else if (!arg.empty() && arg[0] == '-') throw CliError("unknown option '" + arg + "'");
@@ -66,6 +67,8 @@ CliArgs parse_cli(int argc, const char* const* argv) {
     if (a.scene_path.empty()) throw CliError(sweep ? "missing SWEEP.yaml" : "missing SCENE.yaml");
     if (sweep && a.no_render) throw CliError("sweep runs draw no pictures unless --render is given; --no-render is not needed");
     if (a.merge && (a.shard_count > 0 || a.jobs)) throw CliError("--merge combines finished shards; it takes no --shard or --jobs");
+    if (a.plots_only && (a.merge || a.shard_count > 0 || a.jobs))
+        throw CliError("--plots-only redraws from a finished sweep; it takes no --merge, --shard or --jobs");
     if (a.command == "validate" && (a.out_dir || a.no_render))
         throw CliError("validate takes only SCENE.yaml and --set");
     return a;

@@ -22,6 +22,7 @@ struct CliArgs {
     // sweep only
     bool render = false;
     bool merge = false;
+    bool plots_only = false;  // redraw the plots from an existing table.csv and run folders
     std::optional<int> jobs;
     int shard_index = 0, shard_count = 0;  // shard_count 0: the whole sweep
 };

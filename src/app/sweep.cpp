@@ -58,6 +58,13 @@ int sweep_command(const CliArgs& args) {
         std::fprintf(stderr, "%s: --out: exists and is not a directory\n", dir.c_str());
         return 2;
     }
+    if (args.plots_only) {
+        if (!fs::exists(dir / "table.csv")) {
+            std::fprintf(stderr, "%s: missing; --plots-only needs a finished sweep (or merge)\n", (dir / "table.csv").c_str());
+            return 2;
+        }
+        return finish(sweep, dir, args.quiet);
+    }
     if (args.merge) {
         std::string merged;
         try {

@@ -106,6 +106,19 @@ std::string caption(const SweepPlot& p, const Sweep& sweep, const Scene& scene, 
     return (p.caption.empty() ? "" : p.caption + " ") + context(sweep, scene, runs_drawn);
 }
 
+// Centred running mean over `window` seconds of t (samples need not be uniform).
+std::vector<double> running_mean(const std::vector<double>& t, const std::vector<double>& y, double window) {
+    std::vector<double> sum(y.size() + 1, 0.0), out(y.size());
+    for (std::size_t i = 0; i < y.size(); ++i) sum[i + 1] = sum[i] + y[i];
+    std::size_t lo = 0, hi = 0;
+    for (std::size_t i = 0; i < y.size(); ++i) {
+        while (t[lo] < t[i] - window / 2) ++lo;
+        while (hi < y.size() && t[hi] <= t[i] + window / 2) ++hi;
+        out[i] = (sum[hi] - sum[lo]) / static_cast<double>(hi - lo);
+    }
+    return out;
+}
+
 // At most ~2 points per output column: the min and max of each bucket, so that peaks survive.
 void decimate(std::vector<double>& x, std::vector<double>& y, std::size_t buckets = 2000) {
     if (x.size() <= 2 * buckets) return;
@@ -123,6 +136,31 @@ std::vector<double> column(const Table& t, const std::string& name, double scale
     std::vector<double> out;
     for (std::size_t r = 0; r < t.rows.size(); ++r) out.push_back(t.number(r, name).value_or(NAN) * scale);
     return out;
+}
+
+// The legend goes into the corner of the panel where the fewest data points lie (a box of about
+// 40 % x 35 % of the data range, roughly what a legend of a few entries covers).
+plot::Panel::LegendPos emptiest_corner(const plot::Panel& panel) {
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const plot::Series& s : panel.series)
+        for (std::size_t i = 0; i < s.x.size(); ++i)
+            if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]))
+                x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]), y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
+    using P = plot::Panel::LegendPos;
+    if (x0 >= x1 || y0 >= y1) return P::top_right;
+    const P corners[] = {P::top_left, P::top_right, P::bottom_left, P::bottom_right};
+    P best = P::top_left;
+    long fewest = -1;
+    for (P c : corners) {
+        const bool left = c == P::top_left || c == P::bottom_left, top = c == P::top_left || c == P::top_right;
+        const double bx0 = left ? x0 : x1 - 0.4 * (x1 - x0), bx1 = left ? x0 + 0.4 * (x1 - x0) : x1;
+        const double by0 = top ? y1 - 0.35 * (y1 - y0) : y0, by1 = top ? y1 : y0 + 0.35 * (y1 - y0);
+        long n = 0;
+        for (const plot::Series& s : panel.series)
+            for (std::size_t i = 0; i < s.x.size(); ++i) n += s.x[i] >= bx0 && s.x[i] <= bx1 && s.y[i] >= by0 && s.y[i] <= by1;
+        if (fewest < 0 || n < fewest) fewest = n, best = c;
+    }
+    return best;
 }
 
 std::vector<plot::HLine> strain_lines(const std::string& y, const Scene& scene) {
@@ -143,16 +181,22 @@ plot::Figure overlay(const SweepPlot& p, const Sweep& sweep, const fs::path& dir
         plot::Series s;
         s.label = run.label;
         s.line_width_pt = 1.2;
-        const std::vector<double> t = column(ts, "t_s"), y = column(ts, p.y.front(), a.scale);
+        const std::vector<double> t = column(ts, "t_s"), raw = column(ts, p.y.front(), a.scale);
+        const std::vector<double> y = p.smooth_s > 0 ? running_mean(t, raw, p.smooth_s) : raw;
         for (std::size_t i = 0; i < t.size(); ++i)
             if (t[i] >= p.t_min_s && (p.t_max_s < 0 || t[i] <= p.t_max_s)) s.x.push_back(t[i]), s.y.push_back(y[i]);
         decimate(s.x, s.y);
         panel.series.push_back(std::move(s));
     }
     if (p.t_max_s > 0) panel.xrange = std::pair{p.t_min_s, p.t_max_s};
+    panel.legend = emptiest_corner(panel);
     plot::Figure fig;
     fig.panels = {panel};
     fig.caption = caption(p, sweep, scene, sweep.runs.size());
+    if (p.smooth_s > 0)
+        fig.caption = "Curves are centred running means over " + fmt("%g", p.smooth_s * 1e3) +
+                      " ms; the raw samples are in each run's timeseries.csv (largest values: eps_T_max in table.csv). " +
+                      fig.caption;
     return fig;
 }
 
@@ -218,6 +262,7 @@ plot::Figure versus(const SweepPlot& p, const Sweep& sweep, const Table& table, 
             }
             panel.series.push_back(std::move(s));
         }
+        panel.legend = emptiest_corner(panel);
         fig.panels.push_back(std::move(panel));
     }
     fig.panel_height_pt = p.y.size() > 1 ? 200 : 260;

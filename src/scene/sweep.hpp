@@ -33,6 +33,7 @@ struct SweepPlot {
     std::string title;
     std::string caption;           // the author's words; the run list and the material are appended
     double t_min_s = 0, t_max_s = -1;  // overlay: time window (t_max < 0: whole run)
+    double smooth_s = 0;               // overlay: centred running mean over this window (0: raw samples)
 };
 
 struct Sweep {

@@ -106,7 +106,7 @@ public:
         SweepPlot p;
         std::string kind;
         YAML::Node y_node;
-        map(node, key, {"kind", "name", "x", "y", "fit_quadratic", "fit_x_min", "quantity", "title", "caption", "t_min_s", "t_max_s"},
+        map(node, key, {"kind", "name", "x", "y", "fit_quadratic", "fit_x_min", "quantity", "title", "caption", "t_min_s", "t_max_s", "smooth_s"},
             [&](const std::string& k, const YAML::Node& v) {
                 const std::string leaf = k.substr(k.rfind('.') + 1);
                 if (leaf == "kind") kind = scalar(v, k);
@@ -119,6 +119,7 @@ public:
                 else if (leaf == "title") p.title = scalar(v, k);
                 else if (leaf == "caption") p.caption = scalar(v, k);
                 else if (leaf == "t_min_s") p.t_min_s = number(v, k, 0);
+                else if (leaf == "smooth_s") p.smooth_s = number(v, k, 0);
                 else p.t_max_s = number(v, k, 0);
             });
         const auto kind_it = std::find(std::begin(kKinds), std::end(kKinds), kind);
