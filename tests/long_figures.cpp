@@ -116,3 +116,40 @@ TEST(Figures, Fig12_1700RunsAway) {
 // Fig 13 (calibrated): the 3 s and 4 s drops recover to 3 % +- 0.05 % within the run.
 TEST(Figures, Fig13_3sDropRecovers) { EXPECT_TRUE(recovery(run_sweep_case("fig13_modulus_drop", 0), 5.0).recovered()); }
 TEST(Figures, Fig13_4sDropRecovers) { EXPECT_TRUE(recovery(run_sweep_case("fig13_modulus_drop", 1), 5.0).recovered()); }
+
+// Fig 13: the 5 s drop does not recover: the release point keeps falling after E is restored at
+// t = 10 s, the free web keeps growing, and eps_T creeps up instead of returning to the draw.
+TEST(Figures, Fig13_5sDropRunsAway) {
+    const Outcome o = run_sweep_case("fig13_modulus_drop", 2);
+    const Recovery r = recovery(o, 5.0);
+    EXPECT_FALSE(r.recovered());
+    const Trace& t = o.trace;
+    const double eps_mid = t.mean(t.eps_T, 15, 20), eps_end = t.mean(t.eps_T, 40, 45);
+    const double phi_mid = t.mean(t.phi1, 15, 20), phi_end = t.mean(t.phi1, 40, 45);
+    std::printf("5 s drop: mean eps_T %.5f over 15-20 s, %.5f over 40-45 s; phi1 %.1f -> %.1f deg\n", eps_mid, eps_end,
+                phi_mid, phi_end);
+    EXPECT_GT(eps_end, eps_mid + 1e-3);
+    EXPECT_LT(phi_end, phi_mid - 20);
+}
+
+// Fig 16: raising the draw to 3.5 % at 15 s stops the runaway of the 5 s drop; each later draw
+// step settles into a steady state at its own strain (means over the last 2 s of each step, within
+// 0.05 % strain, with phi1 still to within 0.2 deg over those 2 s).
+TEST(Figures, Fig16_DrawStopsTheRunaway) {
+    const Outcome o = run_sweep_case("fig16_draw_countermeasure", 0);
+    const Trace& t = o.trace;
+    for (const auto& [t1, draw] : std::vector<std::pair<double, double>>{{25, 0.035}, {30, 0.0325}, {45, 0.03}}) {
+        const double eps = t.mean(t.eps_T, t1 - 2, t1);
+        const double phi_a = t.mean(t.phi1, t1 - 2, t1 - 1), phi_b = t.mean(t.phi1, t1 - 1, t1);
+        std::printf("draw %.4f: mean eps_T %.5f over %.0f-%.0f s, phi1 %.2f / %.2f deg\n", draw, eps, t1 - 2, t1, phi_a, phi_b);
+        EXPECT_NEAR(eps, draw, 5e-4) << "before t = " << t1;
+        EXPECT_NEAR(phi_a, phi_b, 0.2) << "before t = " << t1;
+    }
+    // The runaway had set in before the countermeasure: the release point had fallen far.
+    EXPECT_LT(t.mean(t.phi1, 14, 15), -30);
+}
+
+// Fig 17: at 1400 m/min the same drop recovers.
+TEST(Figures, Fig17_1400Recovers) {
+    EXPECT_TRUE(recovery(run_sweep_case("fig17_modulus_drop_1400", 0), 5.0).recovered());
+}
