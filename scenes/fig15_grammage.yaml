@@ -15,6 +15,6 @@ perturbations:
     ramp_s: 2.0
     factor: 1.15
 time:
-  end_s: 40.0
+  end_s: 60.0
   sample_interval_s: 1.0e-3
   stop_at_break: false

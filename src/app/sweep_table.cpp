@@ -26,7 +26,10 @@ std::string csv_field(const std::string& s) {
 
 std::string join_row(const std::vector<std::string>& cells) {
     std::string out;
-    for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + csv_field(cells[i]);
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+        if (i) out += ',';
+        out += csv_field(cells[i]);
+    }
     return out + "\n";
 }
 
