@@ -4,6 +4,7 @@
 //       the library peers (Boost odeint, SUNDIALS CVODE) run here when built with OPENDRAW_PEERS;
 //   (b) the steady state with release and attach events, 0.1 s from the initial state;
 //   (c) the Fig 13 transient, 30 s at N = 40 (only with the argument "c": minutes).
+// The argument picks scenarios ("ab" by default); "40" in it skips N = 160.
 // Prints markdown tables and writes work_precision_<scenario>.png (error against wall time).
 #include <cairo.h>
 
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "frozen_web.hpp"
+#include "integrate/gragg_bulirsch_stoer.hpp"
 #include "integrate/linear_implicit_extrapolation.hpp"
 #include "integrate/richardson_euler.hpp"
 #ifdef OPENDRAW_HAVE_PEERS
@@ -194,6 +196,13 @@ std::vector<Row> scenario_a(int nodes) {
         errors(tr.states, row);
         rows.push_back(row);
     }
+    for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
+        GraggBulirschStoer gbs({.max_columns = 4, .rtol = rtol, .first_step_s = 1e-6});
+        const Trajectory tr = run_own(gbs, *web->frozen, y0, t_out);
+        Row row{"gbs k<=4", rtol, tr.wall_s, tr.rhs, 0, tr.steps, 0, 0, 0, "rejected " + std::to_string(gbs.rejected_steps())};
+        errors(tr.states, row);
+        rows.push_back(row);
+    }
 #ifdef OPENDRAW_HAVE_PEERS
     for (const std::string& method : peer_methods()) {
         for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
@@ -284,6 +293,16 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
         s.numerics.rtol = rtol;
         rows.push_back(compare("seulex k=4", rtol, full_run(s, &start), ref));
     }
+    Scene g = scene;
+    g.numerics.integrator = IntegratorKind::gbs;
+    g.numerics.stages = 4;
+    for (double rtol : rtols) {
+        g.numerics.rtol = rtol;
+        const FullRun run = full_run(g, &start);
+        Row row = compare("gbs k<=4", rtol, run, ref);
+        row.note += (row.note.empty() ? "" : "; ") + ("rejected " + std::to_string(run.result.rejected_steps));
+        rows.push_back(row);
+    }
     return rows;
 }
 
@@ -294,6 +313,7 @@ int main(int argc, char** argv) {
     std::printf("opendraw work-precision benchmark (one core; errors against a reference, see bench/work_precision.cpp)\n");
     if (which.find('a') != std::string::npos) {
         for (int n : {40, 160}) {
+            if (which.find("40") != std::string::npos && n != 40) continue;
             const auto rows = scenario_a(n);
             print_table("(a) frozen node count, 10 ms, N = " + std::to_string(n), rows);
             plot("work_precision_a_N" + std::to_string(n) + ".png", "(a) frozen web, 10 ms, N = " + std::to_string(n), rows);

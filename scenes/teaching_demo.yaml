@@ -21,6 +21,8 @@ outputs:
     width: 1280
     height: 720
   snapshots: [0.3]
+  snapshot_width: 1280
+  snapshot_height: 720
 render:
   view: 3d
   labels: true

@@ -60,23 +60,28 @@ Outcome run_sweep_case(const std::string& sweep, int index, const std::vector<st
     return out;
 }
 
-// "Recovered": eps_T averaged over the run's last second is the draw to within 0.05 % strain (the
-// issue's 3 % +- 0.05 %; the release cycle moves eps_T by about +-0.1 % within a cycle, which the
-// one-second mean removes), and the release point is back where it sat before the perturbation.
+// "Recovered": a steady state at the draw again. eps_T averaged over the run's last second is the
+// draw to within 0.05 % strain (the 3 % +- 0.05 %; the release cycle moves eps_T by about
+// +-0.1 % within a cycle, which the one-second mean removes), and the release point has settled:
+// its means over the last two seconds agree within 0.2 deg. Whether it settled where it sat
+// before the perturbation is a separate claim (`returned`): at 1600 m/min the model has a second
+// steady state, at phi1 = -0.7 deg instead of 0.94 deg (README, "differs from the paper").
 struct Recovery {
-    double eps_tail, phi1_tail, phi1_before, eps_peak;
-    bool recovered() const { return std::abs(eps_tail - 0.03) <= 5e-4 && std::abs(phi1_tail - phi1_before) < 1.0; }
+    double eps_tail, phi1_tail, phi1_prev, phi1_before, eps_peak;
+    bool recovered() const { return std::abs(eps_tail - 0.03) <= 5e-4 && std::abs(phi1_tail - phi1_prev) < 0.2; }
+    bool returned() const { return recovered() && std::abs(phi1_tail - phi1_before) < 0.2; }
 };
 
 Recovery recovery(const Outcome& o, double perturbation_start_s) {
     const double end = o.trace.t.back();
     Recovery r{o.trace.mean(o.trace.eps_T, end - 1, end), o.trace.mean(o.trace.phi1, end - 1, end),
+               o.trace.mean(o.trace.phi1, end - 2, end - 1),
                o.trace.mean(o.trace.phi1, perturbation_start_s - 1, perturbation_start_s),
                o.trace.max(o.trace.eps_T, 0.1, end)};
-    std::printf("end %.3g s: mean eps_T (last 1 s) %.5f, mean phi1 %.2f deg (before %.2f deg), peak eps_T %.4f, "
-                "web %.3f m, %ld steps, %.0f s wall\n",
-                end, r.eps_tail, r.phi1_tail, r.phi1_before, r.eps_peak, o.trace.length.back(), o.result.steps,
-                o.result.wall_s);
+    std::printf("end %.3g s: mean eps_T (last 1 s) %.5f, mean phi1 %.2f deg (second before %.2f, before the "
+                "perturbation %.2f deg), peak eps_T %.4f, web %.3f m, %ld steps, %.0f s wall\n",
+                end, r.eps_tail, r.phi1_tail, r.phi1_prev, r.phi1_before, r.eps_peak, o.trace.length.back(),
+                o.result.steps, o.result.wall_s);
     return r;
 }
 
@@ -114,8 +119,9 @@ TEST(Figures, Fig12_1700RunsAway) {
 }
 
 // Fig 13 (calibrated): the 3 s and 4 s drops recover to 3 % +- 0.05 % within the run.
-TEST(Figures, Fig13_3sDropRecovers) { EXPECT_TRUE(recovery(run_sweep_case("fig13_modulus_drop", 0), 5.0).recovered()); }
-TEST(Figures, Fig13_4sDropRecovers) { EXPECT_TRUE(recovery(run_sweep_case("fig13_modulus_drop", 1), 5.0).recovered()); }
+// (Both also return to the steady state they left.)
+TEST(Figures, Fig13_3sDropRecovers) { EXPECT_TRUE(recovery(run_sweep_case("fig13_modulus_drop", 0), 5.0).returned()); }
+TEST(Figures, Fig13_4sDropRecovers) { EXPECT_TRUE(recovery(run_sweep_case("fig13_modulus_drop", 1), 5.0).returned()); }
 
 // Fig 13: the 5 s drop does not recover: the release point keeps falling after E is restored at
 // t = 10 s, the free web keeps growing, and eps_T creeps up instead of returning to the draw.
@@ -151,5 +157,24 @@ TEST(Figures, Fig16_DrawStopsTheRunaway) {
 
 // Fig 17: at 1400 m/min the same drop recovers.
 TEST(Figures, Fig17_1400Recovers) {
-    EXPECT_TRUE(recovery(run_sweep_case("fig17_modulus_drop_1400", 0), 5.0).recovered());
+    EXPECT_TRUE(recovery(run_sweep_case("fig17_modulus_drop_1400", 0), 5.0).returned());
+}
+
+// Fig 15: excess grammage held for 6 s recovers (to a steady state at the draw), held for 7 s it
+// runs away: the release point keeps falling long after the grammage is restored (t = 14 s).
+// The threshold duration therefore lies between 6 and 7 s (the paper: between 7 and 8 s). The
+// 7 s case is cut at 40 s, where the trend is already 20 s long.
+TEST(Figures, Fig15_6sGrammageRecovers) {
+    EXPECT_TRUE(recovery(run_sweep_case("fig15_grammage", 0), 5.0).recovered());
+}
+
+TEST(Figures, Fig15_7sGrammageRunsAway) {
+    const Outcome o = run_sweep_case("fig15_grammage", 1, {"time.end_s=40"});
+    EXPECT_FALSE(recovery(o, 5.0).recovered());
+    const Trace& t = o.trace;
+    const double phi_20 = t.mean(t.phi1, 18, 20), phi_30 = t.mean(t.phi1, 28, 30), phi_40 = t.mean(t.phi1, 38, 40);
+    std::printf("7 s grammage: phi1 %.1f, %.1f, %.1f deg at 20, 30, 40 s; free web %.2f m at the end\n", phi_20, phi_30,
+                phi_40, t.length.back());
+    EXPECT_LT(phi_30, phi_20 - 5);
+    EXPECT_LT(phi_40, phi_30 - 5);
 }

@@ -43,6 +43,7 @@ std::string integrator_name(IntegratorKind kind) {
     switch (kind) {
         case IntegratorKind::richardson_euler: return "richardson_euler";
         case IntegratorKind::seulex: return "seulex";
+        case IntegratorKind::gbs: return "gbs";
     }
     return "unknown";
 }

@@ -39,7 +39,7 @@ constexpr std::string_view kNameRule = "[A-Za-z0-9_.-]+, not '.' or '..'";
 constexpr std::pair<std::string_view, Experiment> kExperiments[] = {
     {"open_draw", Experiment::open_draw}, {"buckling", Experiment::buckling}};
 constexpr std::pair<std::string_view, IntegratorKind> kIntegrators[] = {
-    {"richardson_euler", IntegratorKind::richardson_euler}, {"seulex", IntegratorKind::seulex}};
+    {"richardson_euler", IntegratorKind::richardson_euler}, {"seulex", IntegratorKind::seulex}, {"gbs", IntegratorKind::gbs}};
 constexpr std::pair<std::string_view, RampShape> kShapes[] = {
     {"step", RampShape::step}, {"linear", RampShape::linear}, {"exponential", RampShape::exponential}};
 constexpr std::pair<std::string_view, MovieFormat> kMovieFormats[] = {

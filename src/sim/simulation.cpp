@@ -9,6 +9,7 @@
 #include <string>
 #include <memory>
 
+#include "integrate/gragg_bulirsch_stoer.hpp"
 #include "integrate/linear_implicit_extrapolation.hpp"
 #include "integrate/richardson_euler.hpp"
 #include "model/initial_state.hpp"
@@ -88,13 +89,21 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
     OpenDrawSystem sys(model, state);
     RunResult result;
     std::unique_ptr<Stepper> stepper;
-    if (scene.numerics.integrator == IntegratorKind::richardson_euler) {
-        result.macro_step_s = scene.numerics.macro_step_s > 0 ? scene.numerics.macro_step_s : auto_macro_step(scene);
-        stepper = std::make_unique<RichardsonEuler>(scene.numerics.extrapolations, result.macro_step_s);
-    } else {
-        // First step: a tenth of the release interval a0 / v1; error control takes over from there.
-        stepper = std::make_unique<LinearImplicitExtrapolation>(scene.numerics.stages, scene.numerics.rtol,
-                                                                0.1 * model.a0 / model.v1_at(0.0));
+    // Adaptive steppers' first step: a tenth of the release interval a0 / v1; error control takes over from there.
+    const double first_step_s = 0.1 * model.a0 / model.v1_at(0.0);
+    switch (scene.numerics.integrator) {
+        case IntegratorKind::richardson_euler:
+            result.macro_step_s = scene.numerics.macro_step_s > 0 ? scene.numerics.macro_step_s : auto_macro_step(scene);
+            stepper = std::make_unique<RichardsonEuler>(scene.numerics.extrapolations, result.macro_step_s);
+            break;
+        case IntegratorKind::seulex:
+            stepper = std::make_unique<LinearImplicitExtrapolation>(scene.numerics.stages, scene.numerics.rtol,
+                                                                    first_step_s);
+            break;
+        case IntegratorKind::gbs:
+            stepper = std::make_unique<GraggBulirschStoer>(GraggBulirschStoer::Options{
+                .max_columns = scene.numerics.stages, .rtol = scene.numerics.rtol, .first_step_s = first_step_s});
+            break;
     }
     const std::vector<double> breakpoints = input_breakpoints(scene);
     std::size_t next_breakpoint = 0;
