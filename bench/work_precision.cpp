@@ -329,7 +329,7 @@ int main(int argc, char** argv) {
             s.time.sample_interval_s = 1e-4;
             // richardson_euler converges at first order through events (they fall on substeps), so
             // its rows span a wide range of steps; at N = 160 each halving costs minutes.
-            const std::vector<double> factors = n == 40 ? std::vector<double>{1.0, 0.25, 1.0 / 16} : std::vector<double>{1.0, 0.5};
+            const std::vector<double> factors = n == 40 ? std::vector<double>{1.0, 0.25, 1.0 / 16, 1.0 / 64} : std::vector<double>{1.0, 0.5};
             const auto rows = scenario_events(s, 0.2, {1e-5, 1e-6, 1e-7, 1e-8}, 1e-10, factors);
             print_table("(b) steady state with events, 0.2-0.3 s, N = " + std::to_string(n) +
                             " (reference: seulex 6 stages, rtol 1e-10)", rows);
