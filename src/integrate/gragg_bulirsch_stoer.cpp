@@ -1,5 +1,7 @@
 #include "integrate/gragg_bulirsch_stoer.hpp"
 
+#include "integrate/event_location.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -156,41 +158,6 @@ void GraggBulirschStoer::update_stiffness(OdeSystem& sys, double t, const Eigen:
     }
 }
 
-double GraggBulirschStoer::locate_event(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0,
-                                        const Eigen::VectorXd& f0, const Eigen::VectorXd& y1,
-                                        const Eigen::VectorXd& f1, Eigen::VectorXd& y_at) {
-    auto hermite = [&](double s) {
-        const double s2 = s * s, s3 = s2 * s;
-        y_at = (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * H * f0 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * H * f1;
-    };
-    auto margin = [&](double s) {
-        hermite(s);
-        sys.derivative(t + s * H, y_at, f_);
-        ++rhs_;
-        return sys.event_margin();
-    };
-    // Illinois (regula falsi halving the stale end's value) on the event margin over s in [0, 1].
-    double a = 0.0, b = 1.0;
-    double ga = margin(0.0), gb = margin(1.0);
-    if (!(ga < 0.0) || !(gb > 0.0)) return 1.0;  // not bracketed: take the step end as it is
-    int side = 0;
-    for (int it = 0; it < 60 && (b - a) * H > 1e-12; ++it) {
-        const double s = (a * gb - b * ga) / (gb - ga);
-        const double gs = margin(s);
-        if (gs > 0.0) {
-            b = s, gb = gs;
-            if (side == -1) ga *= 0.5;
-            side = -1;
-        } else {
-            a = s, ga = gs;
-            if (side == 1) gb *= 0.5;
-            side = 1;
-        }
-    }
-    hermite(b);  // the first state past the crossing: the event applies there
-    return b;
-}
-
 Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::VectorXd& y, const Eigen::VectorXd& f0,
                                          double dt_max) {
     // The scales are the components' natural sizes (a0 and v2 on the web), which change only
@@ -287,7 +254,7 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
             sys.derivative(t + H, T_[0], f1_);
             ++rhs_;
             if (sys.event_pending()) {
-                const double s = locate_event(sys, t, H, y, f0, T_[0], f1_, interp_);
+                const double s = locate_event_on_hermite(sys, t, H, y, f0, T_[0], f1_, interp_, f_, rhs_);
                 y = interp_;
                 return {s * H, true};
             }

@@ -50,8 +50,6 @@ private:
     double stable_step(int j) const;
     // Scaled RMS of T_{j,j} - T_{j,j-1}; also sets the step proposal hh_[j] and work per unit step w_[j].
     double estimate(int j, double H);
-    double locate_event(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0, const Eigen::VectorXd& f0,
-                        const Eigen::VectorXd& y1, const Eigen::VectorXd& f1, Eigen::VectorXd& y_at);
 
     Options opt_;
     int k_;  // target line of the convergence window k-1, k, k+1

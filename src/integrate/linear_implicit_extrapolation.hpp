@@ -28,8 +28,6 @@ private:
                   Eigen::VectorXd& out);
     // One linear solve (I - h J) delta = r, in place on r (state order).
     void solve_step(double h, Eigen::VectorXd& r);
-    double locate_event(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0, const Eigen::VectorXd& f0,
-                        const Eigen::VectorXd& y1, const Eigen::VectorXd& f1, Eigen::VectorXd& y_at);
 
     int k_;
     double rtol_;
