@@ -71,7 +71,7 @@ SceneRun run_open_draw(const Scene& scene, const fs::path& dir, const SceneRunOp
     const RunResult r = simulate(scene, observers, opts);
     if (r.status == "interrupted") {
         if (images) images->abandon();
-        if (!quiet)
+        if (run_opts.report_failure)
             std::fprintf(stderr, "interrupted at t = %.6g s; the rows so far are in %s (no summary.json written)%s\n",
                          r.t_end_s, (dir / "timeseries.csv.partial").c_str(),
                          fs::exists(dir / "movie.incomplete.mp4") ? "; frames so far in movie.incomplete.mp4" : "");
@@ -85,7 +85,7 @@ SceneRun run_open_draw(const Scene& scene, const fs::path& dir, const SceneRunOp
     profiles.commit();
     write_file_atomically(dir / "summary.json", open_draw_summary_json(scene, r));
     if (r.status == "diverged") {
-        if (!quiet)
+        if (run_opts.report_failure)
             std::fprintf(stderr, "%s: %s (status diverged, outputs in %s)\n", scene.source_file.c_str(),
                          r.message.c_str(), dir.c_str());
         return {3, r};

@@ -17,6 +17,7 @@ struct SceneRunOptions {
     bool quiet = false;
     bool render = true;    // pictures the scene asks for (false: --no-render)
     bool progress = true;  // the progress line, on a terminal only
+    bool report_failure = true;  // divergence and interruption messages on stderr (--quiet or not)
     std::vector<Observer*> observers;  // extra observers beside the file writers
 };
 struct SceneRun {

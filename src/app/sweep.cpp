@@ -106,6 +106,7 @@ int sweep_command(const CliArgs& args) {
                 opts.quiet = true;
                 opts.render = args.render;
                 opts.progress = false;
+                opts.report_failure = false;  // the sweep reports each run's failure itself
                 opts.observers = {&stats};
                 const SceneRun r = run_open_draw(scene, run_dir, opts);
                 out.exit_code = r.exit_code;
