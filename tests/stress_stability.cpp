@@ -60,6 +60,24 @@ TEST(Stress, AdaptiveStepperNeverDivergesOnPhysicalParameters) {
             }
 }
 
+// gbs is explicit: its step is capped at the stability bound of the estimated spectral radius, so
+// it must not diverge either. N = 640 and N = 160 at nu = 100 need steps of nanoseconds (minutes).
+TEST(Stress, GbsNeverDivergesOnPhysicalParameters) {
+    for (int n : {10, 40, 160})
+        for (double nu : {1.0, 10.0, 100.0})
+            for (double v : {500.0, 1500.0, 2500.0}) {
+                Scene s = stress_scene(n, nu, v);
+                if (n < min_nodes_to_adhere(s) || (n == 160 && nu == 100.0)) continue;
+                s.numerics.integrator = IntegratorKind::gbs;
+                s.numerics.rtol = 1e-5;
+                FiniteCheck check;
+                const RunResult r = simulate(s, {&check});
+                EXPECT_NE(r.status, "diverged") << "N=" << n << " nu=" << nu << " v=" << v << ": " << r.message;
+                EXPECT_TRUE(check.finite);
+                EXPECT_EQ(check.samples, 51);
+            }
+}
+
 TEST(Stress, ExplicitSchemeAtItsAutomaticStepStaysStable) {
     // N = 160 at nu = 100 needs 10 ns steps: minutes; the long suite runs N = 160 at nu = 30.
     for (int n : {10, 40})
