@@ -99,8 +99,9 @@ struct Continuum {
     double rate(double x) const { return k * (v2 - v1) * std::exp(-k * x) / (1 - std::exp(-k * length)); }
 };
 
-inline void check_fig8_steady_state(int nodes, IntegratorKind integrator = IntegratorKind::richardson_euler) {
-    const Scene scene = fig8_scene(nodes, integrator);
+// The checks on any steady-state scene that runs to 1 s (averages over 0.5-1 s).
+inline void check_fig8_steady_state(const Scene& scene) {
+    const int nodes = scene.numerics.nodes;
     const Model model = make_model(scene);
     SteadyStateAverager avg(0.5, 1.0, 0.5e-3, 700);
     const RunResult r = simulate(scene, {&avg});
@@ -147,6 +148,10 @@ inline void check_fig8_steady_state(int nodes, IntegratorKind integrator = Integ
                 avg.attachments());
     EXPECT_LT(rel_interval, 2e-3);
     EXPECT_LT(std::abs(avg.releases() - avg.attachments()), 0.01 * avg.releases());
+}
+
+inline void check_fig8_steady_state(int nodes, IntegratorKind integrator = IntegratorKind::richardson_euler) {
+    check_fig8_steady_state(fig8_scene(nodes, integrator));
 }
 
 }  // namespace opendraw::testing
