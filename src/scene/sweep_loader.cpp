@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -99,7 +100,9 @@ public:
             if (std::isfinite(v) && v >= lo) return v;
         } catch (const YAML::Exception&) {
         }
-        fail(node, key, "must be a finite number >= " + std::to_string(lo) + "; valid: >= " + std::to_string(lo));
+        char bound[32];
+        std::snprintf(bound, sizeof bound, "%g", lo);
+        fail(node, key, std::string("must be a finite number >= ") + bound + "; valid: >= " + bound);
     }
 
     SweepPlot plot(const YAML::Node& node, const std::string& key) const {
@@ -177,7 +180,11 @@ public:
             else if (k == "set") common = sets(v, k);
             else if (k == "runs") runs.reset(v), have_runs = true;
             else if (k == "grid") grid.reset(v), have_grid = true;
-            else if (k == "jobs") s.jobs = static_cast<int>(number(v, k, 0));
+            else if (k == "jobs") {
+                const double jobs = number(v, k, 0);
+                if (jobs != std::floor(jobs) || jobs > 4096) fail(v, k, "must be an integer; valid: 0 (all cores) to 4096");
+                s.jobs = static_cast<int>(jobs);
+            }
             else plots.reset(v), have_plots = true;
         });
         if (s.scene_path.empty()) fail(root, "scene", "missing; valid: a scene file, relative to the sweep file");
