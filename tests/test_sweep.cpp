@@ -56,8 +56,15 @@ TEST(Sweep, GridOrderFirstKeySlowestAndLabels) {
     EXPECT_EQ(s.runs[1].values, (std::vector<std::string>{"1400", "0.035"}));
     EXPECT_EQ(s.runs[3].values, (std::vector<std::string>{"1500", "0.03"}));
     EXPECT_EQ(s.runs[3].label, "speed_m_per_min = 1500, draw = 0.03");
-    // The command line's --set comes last, for every run.
+    // The command line's --set comes last, for every run; it may not set a swept key.
     EXPECT_EQ(s.runs[5].sets.back(), "time.end_s=0.002");
+    try {
+        load_sweep((dir / "g.sweep.yaml").string(), {"machine.draw=0.05"});
+        ADD_FAILURE() << "a --set of a swept key was accepted";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("g.sweep.yaml:--set:machine.draw: is swept by this file"), std::string::npos)
+            << e.what();
+    }
     fs::remove_all(dir);
 }
 

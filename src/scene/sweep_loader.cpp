@@ -239,9 +239,14 @@ public:
                 run_nodes.push_back(runs[i]);
             }
         }
-        for (const std::string& k : s.keys)
+        for (const std::string& k : s.keys) {
             if (std::any_of(common.begin(), common.end(), [&](const auto& c) { return c.first == k; }))
                 fail(root, "set." + k, "is also swept; valid: a key either in set or swept, not both");
+            // A --set of a swept key would silently make every run the same.
+            for (const std::string& e : extra_sets)
+                if (e.substr(0, e.find('=')) == k)
+                    throw SceneError(file_ + ":--set:" + k + ": is swept by this file; valid: keys the sweep does not vary");
+        }
 
         for (std::size_t i = 0; i < run_sets.size(); ++i) {
             SweepRun r;
