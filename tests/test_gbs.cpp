@@ -14,26 +14,12 @@
 #include "scene/loader.hpp"
 #include "sim/simulation.hpp"
 #include "steady_state_analysis.hpp"
+#include "stepper_fixtures.hpp"
 
 using namespace opendraw;
+using namespace opendraw::testing;
 
 namespace {
-
-// x'' + 2 zeta w x' + w^2 x = 0, y = (x, v), x(0) = 1, v(0) = 0.
-struct DampedOscillator : OdeSystem {
-    double w = 2.0 * 3.141592653589793, zeta = 0.05;
-    void derivative(double, const Eigen::VectorXd& y, Eigen::VectorXd& d) override {
-        d.resize(2);
-        d[0] = y[1];
-        d[1] = -w * w * y[0] - 2 * zeta * w * y[1];
-    }
-    Eigen::Vector2d exact(double t) const {
-        const double wd = w * std::sqrt(1 - zeta * zeta), a = zeta * w;
-        const double x = std::exp(-a * t) * (std::cos(wd * t) + a / wd * std::sin(wd * t));
-        const double v = -std::exp(-a * t) * (w * w / wd) * std::sin(wd * t);
-        return {x, v};
-    }
-};
 
 struct Outcome {
     double error;
@@ -57,27 +43,13 @@ Outcome integrate(GraggBulirschStoer& stepper, DampedOscillator& sys, double T, 
             stepper.rejected_steps()};
 }
 
-// Prothero-Robinson: y' = -lambda (y - cos t) - sin t, y(0) = 1, solution cos t for any lambda.
-struct ProtheroRobinson : OdeSystem {
-    double lambda = 1e4;
-    void derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) override {
-        d.resize(1);
-        d[0] = -lambda * (y[0] - std::cos(t)) - std::sin(t);
-    }
-};
-
-struct Recorder final : Observer {
-    std::vector<double> eps;
-    void on_sample(const Snapshot& s) override { eps.push_back(s.eps_T); }
-};
-
 }  // namespace
 
 TEST(Gbs, GlobalErrorFollowsTheTolerance) {
     // Five periods; the state scales are 1, so rtol bounds the RMS local error of (x, v) per step.
     double previous = 0.0, loosest = 0.0;
     for (double rtol : {1e-4, 1e-6, 1e-8}) {
-        DampedOscillator sys;
+        DampedOscillator sys(0.05);
         GraggBulirschStoer stepper({.max_columns = 6, .rtol = rtol, .first_step_s = 0.01});
         const Outcome r = integrate(stepper, sys, 5.0, 5.0);
         std::printf("rtol %.0e: %d steps, %ld RHS, %ld rejected, next line %d, error %.2e (%.2f rtol)\n", rtol, r.steps,
@@ -99,7 +71,7 @@ TEST(Gbs, FixedOrderWithKColumnsHasOrder2k) {
             // Step counts chosen so that both errors sit well above rounding and in the asymptotic range.
             const int steps = k == 2 ? 40 : k == 3 ? 20 : 10;
             auto error = [&](int n) {
-                DampedOscillator sys;
+                DampedOscillator sys(0.05);
                 // rtol 1e10: every step is accepted, so every step is exactly dt_max
                 GraggBulirschStoer stepper(
                     {.max_columns = k, .rtol = 1e10, .first_step_s = 1.0, .smoothing = smoothing, .fixed_order = true});
@@ -131,7 +103,7 @@ TEST(Gbs, CopesWithStabilityBoundStepsOnAStiffProblem) {
     for (int k = 1; k <= 4; ++k) widest = std::max(widest, GraggBulirschStoer::real_stability_limit(k, true));
     const double line2 = GraggBulirschStoer::real_stability_limit(2, true);
     for (double rtol : {1e-4, 1e-7, 1e-10}) {
-        ProtheroRobinson sys;
+        ProtheroRobinson sys(1e4);
         GraggBulirschStoer stepper({.max_columns = 4, .rtol = rtol, .first_step_s = 0.1});
         Eigen::VectorXd y(1), f;
         y[0] = 1.0;
@@ -158,27 +130,14 @@ TEST(Gbs, CopesWithStabilityBoundStepsOnAStiffProblem) {
 }
 
 TEST(Gbs, AgreesWithTheReferenceSchemeThroughAttachEvents) {
-    // As for seulex: 2 ms from the initial state with no release (huge roll-1 adhesion): three nodes attach to roll 2.
-    Scene s;
-    s.web.viscosity_m2_per_s = 30.0;
-    s.adhesion.roll1_N_per_m = 1e6;
-    s.time.end_s = 0.002;
-    s.time.sample_interval_s = 1e-4;
-    s.numerics.macro_step_s = 2e-7;  // well inside the stability limit: the reference
-    Recorder ref, gbs;
-    const RunResult a = simulate(s, {&ref});
-    s.numerics.integrator = IntegratorKind::gbs;
-    s.numerics.rtol = 1e-8;
-    const RunResult b = simulate(s, {&gbs});
-    ASSERT_EQ(b.status == "diverged", false) << b.message;
-    ASSERT_EQ(ref.eps.size(), gbs.eps.size());
-    double worst = 0;
-    for (std::size_t i = 0; i < ref.eps.size(); ++i) worst = std::max(worst, std::abs(ref.eps[i] - gbs.eps[i]));
-    std::printf("richardson_euler %ld steps, gbs %ld steps (%ld rejected); max |eps_T difference| %.2e\n", a.steps,
-                b.steps, b.rejected_steps, worst);
-    EXPECT_EQ(a.final_state.attachments, b.final_state.attachments);
-    EXPECT_EQ(a.final_state.nodes, b.final_state.nodes);
-    EXPECT_LT(worst, 1e-7);
+    const ReferenceComparison c = compare_through_attach_events(IntegratorKind::gbs);
+    ASSERT_EQ(c.candidate.status == "diverged", false) << c.candidate.message;
+    ASSERT_EQ(c.reference_samples, c.candidate_samples);
+    std::printf("richardson_euler %ld steps, gbs %ld steps (%ld rejected); max |eps_T difference| %.2e\n",
+                c.reference.steps, c.candidate.steps, c.candidate.rejected_steps, c.worst_eps_T);
+    EXPECT_EQ(c.reference.final_state.attachments, c.candidate.final_state.attachments);
+    EXPECT_EQ(c.reference.final_state.nodes, c.candidate.final_state.nodes);
+    EXPECT_LT(c.worst_eps_T, 1e-7);
 }
 
 // Fig 8 (top) and Fig 9 at N = 40 through gbs (rtol 1e-6), events located on its interpolant.

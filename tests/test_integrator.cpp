@@ -6,27 +6,12 @@
 #include <cstdio>
 
 #include "integrate/richardson_euler.hpp"
+#include "stepper_fixtures.hpp"
 
 using namespace opendraw;
+using namespace opendraw::testing;
 
 namespace {
-
-// x'' + 2 zeta w x' + w^2 x = 0, y = (x, v).
-struct DampedOscillator : OdeSystem {
-    double w = 2.0 * 3.141592653589793, zeta = 0.1;
-    void derivative(double, const Eigen::VectorXd& y, Eigen::VectorXd& d) override {
-        d.resize(2);
-        d[0] = y[1];
-        d[1] = -w * w * y[0] - 2 * zeta * w * y[1];
-    }
-    Eigen::Vector2d exact(double t) const {
-        const double wd = w * std::sqrt(1 - zeta * zeta), a = zeta * w;
-        // x(0) = 1, v(0) = 0
-        const double x = std::exp(-a * t) * (std::cos(wd * t) + a / wd * std::sin(wd * t));
-        const double v = -std::exp(-a * t) * (w * w / wd) * std::sin(wd * t);
-        return {x, v};
-    }
-};
 
 double error_at_end(int m, int steps) {
     DampedOscillator sys;

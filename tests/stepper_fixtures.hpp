@@ -1,0 +1,77 @@
+// Shared fixtures of the stepper tests: a damped oscillator with its closed-form solution, and the
+// Prothero-Robinson problem, and the comparison of an adaptive stepper with the reference scheme through attach events.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "integrate/ode_system.hpp"
+#include "sim/simulation.hpp"
+
+namespace opendraw::testing {
+
+// x'' + 2 zeta w x' + w^2 x = 0, y = (x, v), x(0) = 1, v(0) = 0.
+struct DampedOscillator : OdeSystem {
+    explicit DampedOscillator(double zeta_ = 0.1) : zeta(zeta_) {}
+    double w = 2.0 * 3.141592653589793, zeta;
+    void derivative(double, const Eigen::VectorXd& y, Eigen::VectorXd& d) override {
+        d.resize(2);
+        d[0] = y[1];
+        d[1] = -w * w * y[0] - 2 * zeta * w * y[1];
+    }
+    Eigen::Vector2d exact(double t) const {
+        const double wd = w * std::sqrt(1 - zeta * zeta), a = zeta * w;
+        const double x = std::exp(-a * t) * (std::cos(wd * t) + a / wd * std::sin(wd * t));
+        const double v = -std::exp(-a * t) * (w * w / wd) * std::sin(wd * t);
+        return {x, v};
+    }
+};
+
+// Prothero-Robinson: y' = -lambda (y - cos t) - sin t, y(0) = 1, solution cos t for any lambda.
+struct ProtheroRobinson : OdeSystem {
+    explicit ProtheroRobinson(double lambda_) : lambda(lambda_) {}
+    double lambda;
+    void derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) override {
+        d.resize(1);
+        d[0] = -lambda * (y[0] - std::cos(t)) - std::sin(t);
+    }
+    BandStructure band_structure() const override { return {{0}, 0, 0}; }
+};
+
+struct EpsTRecorder final : Observer {
+    std::vector<double> eps;
+    void on_sample(const Snapshot& s) override { eps.push_back(s.eps_T); }
+};
+
+struct ReferenceComparison {
+    RunResult reference, candidate;
+    std::size_t reference_samples = 0, candidate_samples = 0;
+    double worst_eps_T = 0;  // max |eps_T difference| over the common samples
+};
+
+// 2 ms from the initial state with no release (huge roll-1 adhesion): three nodes attach to roll 2.
+// The reference is richardson_euler well inside its stability limit; the candidate runs at rtol 1e-8.
+inline ReferenceComparison compare_through_attach_events(IntegratorKind candidate) {
+    Scene s;
+    s.web.viscosity_m2_per_s = 30.0;
+    s.adhesion.roll1_N_per_m = 1e6;
+    s.time.end_s = 0.002;
+    s.time.sample_interval_s = 1e-4;
+    s.numerics.macro_step_s = 2e-7;
+    EpsTRecorder ref, cand;
+    ReferenceComparison c;
+    c.reference = simulate(s, {&ref});
+    s.numerics.integrator = candidate;
+    s.numerics.rtol = 1e-8;
+    c.candidate = simulate(s, {&cand});
+    c.reference_samples = ref.eps.size();
+    c.candidate_samples = cand.eps.size();
+    for (std::size_t i = 0; i < std::min(ref.eps.size(), cand.eps.size()); ++i)
+        c.worst_eps_T = std::max(c.worst_eps_T, std::abs(ref.eps[i] - cand.eps[i]));
+    return c;
+}
+
+}  // namespace opendraw::testing
