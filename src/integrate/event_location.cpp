@@ -1,10 +1,13 @@
 #include "integrate/event_location.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace opendraw {
 
 double locate_event_on_hermite(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0,
                                const Eigen::VectorXd& f0, const Eigen::VectorXd& y1, const Eigen::VectorXd& f1,
-                               Eigen::VectorXd& y_at, Eigen::VectorXd& work, long& rhs) {
+                               Eigen::VectorXd& y_at, Eigen::VectorXd& work, long& rhs, double* margin_slope) {
     auto hermite = [&](double s) {
         const double s2 = s * s, s3 = s2 * s;
         y_at = (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * H * f0 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * H * f1;
@@ -33,8 +36,40 @@ double locate_event_on_hermite(OdeSystem& sys, double t, double H, const Eigen::
             side = 1;
         }
     }
+    if (margin_slope) *margin_slope = (gb - ga) / (b - a);
     hermite(b);
     return b;
+}
+
+double refine_event_by_steps(double H, double s_guess, double slope,
+                             const std::function<double(double)>& margin_after_step, const std::function<void()>& keep) {
+    // Crossing times are resolved to 1e-13 s, about 2e-8 of a step at N = 40.
+    const double s_tol = 1e-13 / H;
+    double a = 0.0, b = 1.0;  // the margin is < 0 at a and > 0 at b (the accepted step's end)
+    bool kept = false;
+    double s = std::clamp(s_guess, s_tol, 1.0), s_prev = 0.0, g_prev = 0.0;
+    for (int it = 0; it < 8; ++it) {
+        const double g = margin_after_step(s);
+        if (g > 0.0) {
+            b = s;
+            keep();
+            kept = true;
+        } else {
+            a = s;
+        }
+        // Secant on the last two accurate points; the interpolant's slope for the first.
+        const double dg = it == 0 ? slope : (g - g_prev) / (s - s_prev);
+        double s_new = dg > 0.0 && std::isfinite(dg) ? s - g / dg : 0.5 * (a + b);
+        if (!(s_new > a && s_new < b)) s_new = 0.5 * (a + b);
+        if (std::abs(s_new - s) <= s_tol || b - a <= s_tol) {
+            if (g > 0.0) break;
+            // Converged from below: one more step just past the crossing.
+            s_new = std::min(b, s + 2.0 * std::max(std::abs(s_new - s), s_tol));
+            if (s_new >= b) break;
+        }
+        s_prev = s, g_prev = g, s = s_new;
+    }
+    return kept ? b : 1.0;
 }
 
 }  // namespace opendraw

@@ -1,8 +1,10 @@
 // Event location inside a step (issue 4): the crossing of the system's event margin (release
-// P14, attach P15) on the step's cubic Hermite interpolant, by the Illinois method.
+// P14, attach P15) on the step's cubic Hermite interpolant, by the Illinois method, and its
+// refinement with the stepper's own steps, which puts the event at the method's accuracy.
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 
 #include "integrate/ode_system.hpp"
 
@@ -13,6 +15,16 @@ namespace opendraw {
 // bracketed (the step end as it is). `work` holds derivatives; `rhs` counts the evaluations.
 double locate_event_on_hermite(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0,
                                const Eigen::VectorXd& f0, const Eigen::VectorXd& y1, const Eigen::VectorXd& f1,
-                               Eigen::VectorXd& y_at, Eigen::VectorXd& work, long& rhs);
+                               Eigen::VectorXd& y_at, Eigen::VectorXd& work, long& rhs,
+                               double* margin_slope = nullptr);
+
+// The interpolant's crossing s_guess is only as accurate as the interpolant (O(H^4)), which would
+// cap the global error's order through events. Secant iterations on s -> the margin after an
+// accurate step of s H from the step's start (`margin_after_step`) move it to the method's own
+// crossing; `keep` stores the state just stepped to, called for the nearest state past the
+// crossing. Starts from the interpolant's slope of the margin (per unit s) and returns the final s,
+// or 1 when no state past the crossing closer than the step end was found (nothing kept then).
+double refine_event_by_steps(double H, double s_guess, double slope,
+                             const std::function<double(double)>& margin_after_step, const std::function<void()>& keep);
 
 }  // namespace opendraw

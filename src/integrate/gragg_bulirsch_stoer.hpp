@@ -5,7 +5,8 @@
 // T_{k,k} - T_{k,k-1} can stay small while T_{k,k} amplifies the stiff modes (T_{4,4} at
 // h lambda = -11: 900x, estimate 0.5x), so a power-method estimate of the spectral radius caps
 // each line's step at its real stability interval. Events are located on the step's cubic
-// Hermite interpolant by the Illinois method and the step is cut there, as in seulex.
+// Hermite interpolant by the Illinois method, refined by secant steps of the accepted line (so
+// that through events the error keeps the method's order), and the step is cut there.
 #pragma once
 
 #include <Eigen/Core>
@@ -63,7 +64,7 @@ private:
     std::vector<double> hh_, w_;
     std::vector<double> stability_;  // real_stability_limit of each line, 1-based
     std::vector<Eigen::VectorXd> T_;
-    Eigen::VectorXd scales_, z_prev_, z_, f_, f1_, interp_;
+    Eigen::VectorXd scales_, z_prev_, z_, f_, f1_, interp_, event_y_;
     Eigen::VectorXd power_, probe_;  // the power method's direction and perturbed state
 };
 
