@@ -60,6 +60,7 @@ inline ReferenceComparison compare_through_attach_events(IntegratorKind candidat
     s.adhesion.roll1_N_per_m = 1e6;
     s.time.end_s = 0.002;
     s.time.sample_interval_s = 1e-4;
+    s.numerics.integrator = IntegratorKind::richardson_euler;
     s.numerics.macro_step_s = 2e-7;
     EpsTRecorder ref, cand;
     ReferenceComparison c;

@@ -99,7 +99,7 @@ TEST(Stress, StepsPastTheStabilityLimitEndAsDivergedWithTimeAndPlace) {
             const auto dir = scratch_dir("unstable");
             char yaml[400];
             std::snprintf(yaml, sizeof yaml,
-                          "name: unstable\nnumerics: {nodes: %d, macro_step_s: %.6g}\n"
+                          "name: unstable\nnumerics: {nodes: %d, integrator: richardson_euler, macro_step_s: %.6g}\n"
                           "time: {end_s: 0.005, sample_interval_s: 1.0e-4, stop_at_break: false}\n",
                           n, factor * limit);
             write_text(dir / "s.yaml", yaml);

@@ -145,7 +145,7 @@ TEST(Run, DivergenceEndsWithExitThreeNamingTimeAndNodeAndNoNaNWritten) {
     // A macro step 20x past the stability limit. The break check is switched off: an unstable
     // mode first shows as a strain above the break strain, and the run would stop there.
     write_text(dir / "s.yaml",
-               "name: d\nnumerics:\n  macro_step_s: 2.0e-5\ntime:\n  end_s: 0.01\n  sample_interval_s: 1.0e-4\n"
+               "name: d\nnumerics:\n  integrator: richardson_euler\n  macro_step_s: 2.0e-5\ntime:\n  end_s: 0.01\n  sample_interval_s: 1.0e-4\n"
                "  stop_at_break: false\n");
     const CommandResult r = run_opendraw(dir, "run s.yaml --out o");
     EXPECT_EQ(r.exit_code, 3) << r.output;

@@ -181,6 +181,22 @@ TEST(Gbs, LocatesAnEventAtTheMethodsAccuracy) {
     }
 }
 
+// A tiny dt_max is no collapse: the run loop asks for one when an event lands just before an
+// output instant (seen: a movie at nu = 30 ended "step size underflow" at a frame time).
+TEST(Gbs, TakesATinyStepWhenOnlyThatIsLeftBeforeAnOutput) {
+    GraggBulirschStoer stepper({.max_columns = 4, .rtol = 1e-6, .first_step_s = 0.1});
+    OscillatorCrossing sys;
+    Eigen::VectorXd y(2), f;
+    y << 1.0, 0.0;
+    sys.derivative(0.0, y, f);
+    Stepper::Result r{};
+    ASSERT_NO_THROW(r = stepper.step(sys, 0.0, y, f, 1e-16));
+    EXPECT_EQ(r.dt_taken, 1e-16);
+    EXPECT_FALSE(r.cut_at_event);
+    sys.derivative(1e-16, y, f);
+    EXPECT_GT(stepper.step(sys, 1e-16, y, f, 10.0).dt_taken, 1e-3) << "the step size recovers at once";
+}
+
 // Fig 8 (top) and Fig 9 at N = 40 through gbs (rtol 1e-6), events located on its interpolant.
 TEST(Gbs, SteadyStateFig8_N40) { opendraw::testing::check_fig8_steady_state(40, IntegratorKind::gbs); }
 

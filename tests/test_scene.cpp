@@ -129,13 +129,13 @@ TEST_F(SceneLoader, ConvertsUnits) {
         "machine: {speed_m_per_min: 1400}\n"
         "geometry: {machine_angle_deg: 90}\n"
         "adhesion: {roll1_J_per_m2: 12.5, roll2_J_per_m2: .inf}\n"
-        "numerics: {macro_step_s: auto}\n");
+        "numerics: {integrator: richardson_euler, macro_step_s: auto}\n");
     EXPECT_NEAR(s.machine.speed_m_per_s, 23.333, 1e-3);
     EXPECT_DOUBLE_EQ(s.geometry.machine_angle_rad, std::numbers::pi / 2);
     EXPECT_EQ(s.adhesion.roll1_N_per_m, 12.5);
     EXPECT_EQ(s.adhesion.roll2_N_per_m, kInf);
     EXPECT_EQ(s.numerics.macro_step_s, 0.0);
-    EXPECT_EQ(load("numerics: {macro_step_s: 2.5e-5}\n").numerics.macro_step_s, 2.5e-5);
+    EXPECT_EQ(load("numerics: {integrator: richardson_euler, macro_step_s: 2.5e-5}\n").numerics.macro_step_s, 2.5e-5);
 }
 
 // Every key lands in its own field (catches a handler wired to the wrong member).
@@ -328,7 +328,15 @@ TEST_F(SceneLoader, WrongTypeNamesTheExpectedType) {
     expect_error("machine: 5\n", "1:machine: ", {"must be a map", "valid: keys speed_m_per_min, draw"});
     expect_error("- 1\n", "1:(document): ", {"must be a map"});
     expect_error("outputs: {profiles_at_s: 0.5}\n", "1:outputs.profiles_at_s: ", {"must be a sequence of times"});
-    expect_error("numerics: {macro_step_s: automatic}\n", "1:numerics.macro_step_s: ", {"valid: auto or > 0 s"});
+    expect_error("numerics: {integrator: richardson_euler, macro_step_s: automatic}\n", "1:numerics.macro_step_s: ",
+                 {"valid: auto or > 0 s"});
+    // One integrator's keys given to another would be ignored: an error, naming the default.
+    expect_error("numerics:\n  macro_step_s: 1.0e-6\n", "2:numerics.macro_step_s: ",
+                 {"applies to numerics.integrator: richardson_euler only", "is gbs (the default)"});
+    expect_error("numerics: {integrator: seulex, extrapolations: 3}\n", "1:numerics.extrapolations: ",
+                 {"richardson_euler only", "integrator is seulex;"});
+    expect_error("numerics: {integrator: richardson_euler, rtol: 1.0e-8}\n", "1:numerics.rtol: ",
+                 {"adaptive integrators (gbs, seulex) only"});
     expect_error("time:\n  end_s:\n", "2:time.end_s: ", {"got an empty value"});
 }
 

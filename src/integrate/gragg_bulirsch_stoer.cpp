@@ -176,7 +176,9 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
         if (attempt > kMaxRejections)
             throw std::runtime_error("gbs: step rejected " + std::to_string(kMaxRejections) + " times at H = " +
                                      std::to_string(H) + " s");
-        if (H < 1e-14) throw std::runtime_error("gbs: step size underflow");
+        // Only a step shrunk by rejections has collapsed: dt_max itself can be tiny, after an event
+        // located just before an output instant.
+        if (rejected && H < 1e-14) throw std::runtime_error("gbs: step size underflow");
         const bool limited = H >= dt_max;
         // The first step and a step cut short by dt_max were not sized for line k: any converged line will do.
         const bool any_line = first_ || limited;

@@ -40,6 +40,11 @@ constexpr std::pair<std::string_view, Experiment> kExperiments[] = {
     {"open_draw", Experiment::open_draw}, {"buckling", Experiment::buckling}};
 constexpr std::pair<std::string_view, IntegratorKind> kIntegrators[] = {
     {"richardson_euler", IntegratorKind::richardson_euler}, {"seulex", IntegratorKind::seulex}, {"gbs", IntegratorKind::gbs}};
+std::string integrator_key(IntegratorKind kind) {
+    for (const auto& [key, value] : kIntegrators)
+        if (value == kind) return std::string(key);
+    return "unknown";
+}
 constexpr std::pair<std::string_view, RampShape> kShapes[] = {
     {"step", RampShape::step}, {"linear", RampShape::linear}, {"exponential", RampShape::exponential}};
 constexpr std::pair<std::string_view, MovieFormat> kMovieFormats[] = {
@@ -851,6 +856,22 @@ void Loader::check_relations() {
                      " m/min: one node's centrifugal force m v1^2/r1 exceeds the adhesion W_a' W (got " +
                      std::to_string(scene_.numerics.nodes) + "); valid: >= " + std::to_string(n_min));
     }
+
+    // Keys of one integrator given to another would be silently ignored (the default changed from
+    // richardson_euler to gbs, so an older scene setting macro_step_s must say which it wants).
+    const bool fixed_step = scene_.numerics.integrator == IntegratorKind::richardson_euler;
+    for (const char* key : {"numerics.macro_step_s", "numerics.step_safety", "numerics.extrapolations"})
+        if (!fixed_step && given_.contains(key))
+            fail(where_of(key), key,
+                 std::string("applies to numerics.integrator: richardson_euler only, and this scene's integrator is ") +
+                     integrator_key(scene_.numerics.integrator) +
+                     (given_.contains("numerics.integrator") ? "" : " (the default)") +
+                     "; valid: set numerics.integrator: richardson_euler, or drop the key");
+    for (const char* key : {"numerics.rtol", "numerics.stages"})
+        if (fixed_step && given_.contains(key))
+            fail(where_of(key), key,
+                 "applies to the adaptive integrators (gbs, seulex) only, and this scene's integrator is "
+                 "richardson_euler; valid: drop the key, or choose gbs or seulex");
 
     const AirGust& gust = scene_.forces.air_gust;
     if (gust.shape != RampShape::step && gust.ramp_s <= 0.0)

@@ -81,12 +81,13 @@ struct Forces {
 
 struct Numerics {
     int nodes = 40;
-    IntegratorKind integrator = IntegratorKind::richardson_euler;
+    // gbs: at N = 40 the fastest method that meets issue 4's accuracy (README, "Integrators").
+    IntegratorKind integrator = IntegratorKind::gbs;
     double macro_step_s = 0.0;  // 0 = chosen from the stability bound (auto)
     double step_safety = 0.8;   // fraction of the stability bound used by auto
     int extrapolations = 2;
-    double rtol = 1e-6;  // seulex: relative tolerance against a0 (positions), v2 (velocities)
-    int stages = 4;      // seulex: extrapolation stages (order)
+    double rtol = 1e-6;  // gbs, seulex: relative tolerance against a0 (positions), v2 (velocities)
+    int stages = 4;      // gbs: tableau lines k_max (order up to 2 k_max); seulex: stages (order)
 };
 
 struct TimeControl {
