@@ -20,6 +20,7 @@
 #include "integrate/gragg_bulirsch_stoer.hpp"
 #include "integrate/linear_implicit_extrapolation.hpp"
 #include "integrate/richardson_euler.hpp"
+#include "integrate/runge_kutta_chebyshev.hpp"
 #ifdef OPENDRAW_HAVE_PEERS
 #include "peers.hpp"
 #endif
@@ -203,6 +204,13 @@ std::vector<Row> scenario_a(int nodes) {
         errors(tr.states, row);
         rows.push_back(row);
     }
+    for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
+        RungeKuttaChebyshev rkc({.rtol = rtol, .first_step_s = 1e-6});
+        const Trajectory tr = run_own(rkc, *web->frozen, y0, t_out);
+        Row row{"rkc", rtol, tr.wall_s, tr.rhs, 0, tr.steps, 0, 0, 0, "rejected " + std::to_string(rkc.rejected_steps())};
+        errors(tr.states, row);
+        rows.push_back(row);
+    }
 #ifdef OPENDRAW_HAVE_PEERS
     for (const std::string& method : peer_methods()) {
         for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
@@ -300,6 +308,15 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
         g.numerics.rtol = rtol;
         const FullRun run = full_run(g, &start);
         Row row = compare("gbs k<=4", rtol, run, ref);
+        row.note += (row.note.empty() ? "" : "; ") + ("rejected " + std::to_string(run.result.rejected_steps));
+        rows.push_back(row);
+    }
+    Scene c = scene;
+    c.numerics.integrator = IntegratorKind::rkc;
+    for (double rtol : rtols) {
+        c.numerics.rtol = rtol;
+        const FullRun run = full_run(c, &start);
+        Row row = compare("rkc", rtol, run, ref);
         row.note += (row.note.empty() ? "" : "; ") + ("rejected " + std::to_string(run.result.rejected_steps));
         rows.push_back(row);
     }

@@ -4,11 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numbers>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "integrate/ode_system.hpp"
+#include "integrate/stepper.hpp"
 #include "sim/simulation.hpp"
 
 namespace opendraw::testing {
@@ -40,6 +43,39 @@ struct ProtheroRobinson : OdeSystem {
     }
     BandStructure band_structure() const override { return {{0}, 0, 0}; }
 };
+
+// q'' = -q from q = 1: the event margin 0.5 - q crosses zero at t = pi / 3 exactly.
+struct OscillatorCrossing final : OdeSystem {
+    double q = 1.0;
+    void derivative(double, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) override {
+        dydt.resize(2);
+        dydt << y[1], -y[0];
+        q = y[0];
+    }
+    bool event_pending() const override { return event_margin() > 0.0; }
+    double event_margin() const override { return 0.5 - q; }
+};
+
+// Steps OscillatorCrossing up to its event: the state handed back must be past the crossing, and
+// the crossing and the state within `tolerance` of the exact ones.
+inline void expect_crossing_at_method_accuracy(Stepper& stepper, double rtol, double tolerance) {
+    OscillatorCrossing sys;
+    Eigen::VectorXd y(2), f;
+    y << 1.0, 0.0;
+    double t = 0.0, last_step = 0.0;
+    for (int i = 0; i < 100000; ++i) {
+        sys.derivative(t, y, f);
+        const Stepper::Result r = stepper.step(sys, t, y, f, 10.0);
+        t += r.dt_taken;
+        last_step = r.dt_taken;
+        if (r.cut_at_event) break;
+    }
+    std::printf("rtol %.0e: event at t = %.15f (error %.2e), q - 0.5 = %.2e, last step %.3f\n", rtol, t,
+                t - std::numbers::pi / 3, y[0] - 0.5, last_step);
+    EXPECT_LT(y[0], 0.5) << "the state handed back must be past the crossing";
+    EXPECT_LT(std::abs(t - std::numbers::pi / 3), tolerance) << rtol;
+    EXPECT_LT(std::abs(y[0] - std::cos(t)), tolerance) << rtol;
+}
 
 struct EpsTRecorder final : Observer {
     std::vector<double> eps;

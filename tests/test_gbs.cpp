@@ -140,44 +140,13 @@ TEST(Gbs, AgreesWithTheReferenceSchemeThroughAttachEvents) {
     EXPECT_LT(c.worst_eps_T, 1e-7);
 }
 
-namespace {
-
-// q'' = -q from q = 1: the event margin 0.5 - q crosses zero at t = pi / 3 exactly.
-struct OscillatorCrossing final : OdeSystem {
-    double q = 1.0;
-    void derivative(double, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) override {
-        dydt.resize(2);
-        dydt << y[1], -y[0];
-        q = y[0];
-    }
-    bool event_pending() const override { return event_margin() > 0.0; }
-    double event_margin() const override { return 0.5 - q; }
-};
-
-}  // namespace
-
 // Issue 4, deliverable 3: the event is placed at the method's accuracy, not the interpolant's.
 // gbs takes steps of 0.3-0.6 here, over which the cubic Hermite interpolant alone puts the
 // crossing 7e-5 to 8e-4 early (measured); refined, it must be within 30 rtol of pi / 3.
 TEST(Gbs, LocatesAnEventAtTheMethodsAccuracy) {
     for (double rtol : {1e-6, 1e-8, 1e-10}) {
         GraggBulirschStoer stepper({.max_columns = 6, .rtol = rtol, .first_step_s = 0.1});
-        OscillatorCrossing sys;
-        Eigen::VectorXd y(2), f;
-        y << 1.0, 0.0;
-        double t = 0.0, last_step = 0.0;
-        for (int i = 0; i < 1000; ++i) {
-            sys.derivative(t, y, f);
-            const Stepper::Result r = stepper.step(sys, t, y, f, 10.0);
-            t += r.dt_taken;
-            last_step = r.dt_taken;
-            if (r.cut_at_event) break;
-        }
-        std::printf("rtol %.0e: event at t = %.15f (error %.2e), q - 0.5 = %.2e, last step %.3f\n", rtol, t,
-                    t - M_PI / 3, y[0] - 0.5, last_step);
-        EXPECT_LT(y[0], 0.5) << "the state handed back must be past the crossing";
-        EXPECT_LT(std::abs(t - M_PI / 3), 30.0 * rtol + 1e-12) << rtol;
-        EXPECT_LT(std::abs(y[0] - std::cos(t)), 30.0 * rtol + 1e-12) << rtol;
+        expect_crossing_at_method_accuracy(stepper, rtol, 30.0 * rtol);
     }
 }
 

@@ -1,6 +1,7 @@
 #include "integrate/gragg_bulirsch_stoer.hpp"
 
 #include "integrate/event_location.hpp"
+#include "integrate/spectral_radius.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,17 +23,11 @@ constexpr double kLowerIf = 0.8, kRaiseIf = 0.9;
 constexpr int kMaxRejections = 100;
 // Fraction of a line's real stability interval used: the power method approaches rho from below.
 constexpr double kStabilitySafety = 0.9;
-// Power method: perturbation size in the scaled norm, and iterations to (re)converge when the
-// state's layout changes; in between, one iteration per step follows the slowly changing spectrum.
-constexpr double kPowerPerturbation = 1e-7;
+// Power iterations to (re)converge when the state's layout changes; in between, one per step
+// follows the slowly changing spectrum.
 constexpr int kPowerRestartIterations = 20;
 
 double square(double x) { return x * x; }
-
-// Root-mean-square of x / scales: the norm of the error test, also used by the power method.
-double scaled_norm(const Eigen::VectorXd& x, const Eigen::VectorXd& scales) {
-    return std::sqrt((x.array() / scales.array()).square().mean());
-}
 
 }  // namespace
 
@@ -135,29 +130,6 @@ double GraggBulirschStoer::stable_step(int j) const {
     return rho_ > 0.0 ? kStabilitySafety * stability_[j] / rho_ : std::numeric_limits<double>::infinity();
 }
 
-void GraggBulirschStoer::update_stiffness(OdeSystem& sys, double t, const Eigen::VectorXd& y,
-                                          const Eigen::VectorXd& f0, int iterations) {
-    // Nonlinear power method, as in RKC (Sommeijer, Shampine & Verwer 1998): v <- f(y + d v / |v|) - f(y)
-    // tends to J v, and |f(y + d v / |v|) - f(y)| / d to the spectral radius.
-    for (int it = 0; it < iterations; ++it) {
-        double norm = power_.size() == y.size() ? scaled_norm(power_, scales_) : 0.0;
-        if (!(norm > 0.0)) {
-            // Start (or restart after J v = 0) from alternating signs: a chain's stiffest pattern.
-            power_ = scales_;
-            for (Eigen::Index i = 1; i < power_.size(); i += 2) power_[i] = -power_[i];
-            norm = scaled_norm(power_, scales_);
-        }
-        probe_ = y + (kPowerPerturbation / norm) * power_;
-        sys.derivative(t, probe_, power_);
-        ++rhs_;
-        power_ -= f0;
-        const double rho = scaled_norm(power_, scales_) / kPowerPerturbation;
-        const bool settled = std::abs(rho - rho_) <= 0.01 * rho;
-        rho_ = rho;
-        if (settled) break;
-    }
-}
-
 Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::VectorXd& y, const Eigen::VectorXd& f0,
                                          double dt_max) {
     // The scales are the components' natural sizes (a0 and v2 on the web), which change only
@@ -167,9 +139,9 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
         scales_ = sys.state_scales(y);
         // Lines above k and the event interpolant are first needed in later steps: size them now.
         for (Eigen::VectorXd& T : T_) T.resize(y.size());
-        for (Eigen::VectorXd* v : {&z_prev_, &z_, &f_, &f1_, &interp_, &probe_, &event_y_}) v->resize(y.size());
+        for (Eigen::VectorXd* v : {&z_prev_, &z_, &f_, &f1_, &interp_, &event_y_}) v->resize(y.size());
     }
-    update_stiffness(sys, t, y, f0, new_layout ? kPowerRestartIterations : 1);
+    rho_ = spectral_radius_.update(sys, t, y, f0, scales_, new_layout ? kPowerRestartIterations : 1, rhs_);
     double H = std::min({h_next_, dt_max, stable_step(k_)});
     bool rejected = false;
     for (int attempt = 0;; ++attempt) {

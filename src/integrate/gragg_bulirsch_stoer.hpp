@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "integrate/spectral_radius.hpp"
 #include "integrate/stepper.hpp"
 
 namespace opendraw {
@@ -44,9 +45,6 @@ private:
     // T_[j-1], then Aitken-Neville, so that T_[0] = T_{j,j} and T_[1] = T_{j,j-1}. False if the
     // line is not finite.
     bool line(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0, double H, int j);
-    // Power iterations on df/dy at (t, y), at most `iterations`, updating rho_.
-    void update_stiffness(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0,
-                          int iterations);
     // Longest step at which line j is stable on the estimated spectrum.
     double stable_step(int j) const;
     // Scaled RMS of T_{j,j} - T_{j,j-1}; also sets the step proposal hh_[j] and work per unit step w_[j].
@@ -65,7 +63,7 @@ private:
     std::vector<double> stability_;  // real_stability_limit of each line, 1-based
     std::vector<Eigen::VectorXd> T_;
     Eigen::VectorXd scales_, z_prev_, z_, f_, f1_, interp_, event_y_;
-    Eigen::VectorXd power_, probe_;  // the power method's direction and perturbed state
+    SpectralRadius spectral_radius_;
 };
 
 }  // namespace opendraw

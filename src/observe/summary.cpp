@@ -44,6 +44,7 @@ std::string integrator_name(IntegratorKind kind) {
         case IntegratorKind::richardson_euler: return "richardson_euler";
         case IntegratorKind::seulex: return "seulex";
         case IntegratorKind::gbs: return "gbs";
+        case IntegratorKind::rkc: return "rkc";
     }
     return "unknown";
 }
@@ -72,7 +73,7 @@ std::string open_draw_summary_json(const Scene& scene, const RunResult& r) {
         j.number("macro_step_s", r.macro_step_s);
     } else {
         j.number("rtol", scene.numerics.rtol);
-        j.integer("stages", scene.numerics.stages);
+        if (scene.numerics.integrator != IntegratorKind::rkc) j.integer("stages", scene.numerics.stages);
         j.integer("jacobian_evaluations", r.jacobian_evaluations);
         j.integer("rejected_steps", r.rejected_steps);
     }

@@ -39,7 +39,8 @@ constexpr std::string_view kNameRule = "[A-Za-z0-9_.-]+, not '.' or '..'";
 constexpr std::pair<std::string_view, Experiment> kExperiments[] = {
     {"open_draw", Experiment::open_draw}, {"buckling", Experiment::buckling}};
 constexpr std::pair<std::string_view, IntegratorKind> kIntegrators[] = {
-    {"richardson_euler", IntegratorKind::richardson_euler}, {"seulex", IntegratorKind::seulex}, {"gbs", IntegratorKind::gbs}};
+    {"richardson_euler", IntegratorKind::richardson_euler}, {"seulex", IntegratorKind::seulex}, {"gbs", IntegratorKind::gbs},
+    {"rkc", IntegratorKind::rkc}};
 std::string integrator_key(IntegratorKind kind) {
     for (const auto& [key, value] : kIntegrators)
         if (value == kind) return std::string(key);
@@ -867,11 +868,17 @@ void Loader::check_relations() {
                      integrator_key(scene_.numerics.integrator) +
                      (given_.contains("numerics.integrator") ? "" : " (the default)") +
                      "; valid: set numerics.integrator: richardson_euler, or drop the key");
-    for (const char* key : {"numerics.rtol", "numerics.stages"})
-        if (fixed_step && given_.contains(key))
-            fail(where_of(key), key,
-                 "applies to the adaptive integrators (gbs, seulex) only, and this scene's integrator is "
-                 "richardson_euler; valid: drop the key, or choose gbs or seulex");
+    if (fixed_step && given_.contains("numerics.rtol"))
+        fail(where_of("numerics.rtol"), "numerics.rtol",
+             "applies to the adaptive integrators (gbs, seulex, rkc) only, and this scene's integrator is "
+             "richardson_euler; valid: drop the key, or choose an adaptive one");
+    // rkc picks its stage count from the spectral radius at every step.
+    const bool has_stages = scene_.numerics.integrator == IntegratorKind::gbs ||
+                            scene_.numerics.integrator == IntegratorKind::seulex;
+    if (!has_stages && given_.contains("numerics.stages"))
+        fail(where_of("numerics.stages"), "numerics.stages",
+             std::string("applies to gbs and seulex only, and this scene's integrator is ") +
+                 integrator_key(scene_.numerics.integrator) + "; valid: drop the key, or choose gbs or seulex");
 
     const AirGust& gust = scene_.forces.air_gust;
     if (gust.shape != RampShape::step && gust.ramp_s <= 0.0)

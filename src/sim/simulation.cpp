@@ -12,6 +12,7 @@
 #include "integrate/gragg_bulirsch_stoer.hpp"
 #include "integrate/linear_implicit_extrapolation.hpp"
 #include "integrate/richardson_euler.hpp"
+#include "integrate/runge_kutta_chebyshev.hpp"
 #include "model/initial_state.hpp"
 #include "model/model.hpp"
 #include "model/open_draw_system.hpp"
@@ -103,6 +104,10 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
         case IntegratorKind::gbs:
             stepper = std::make_unique<GraggBulirschStoer>(GraggBulirschStoer::Options{
                 .max_columns = scene.numerics.stages, .rtol = scene.numerics.rtol, .first_step_s = first_step_s});
+            break;
+        case IntegratorKind::rkc:
+            stepper = std::make_unique<RungeKuttaChebyshev>(
+                RungeKuttaChebyshev::Options{.rtol = scene.numerics.rtol, .first_step_s = first_step_s});
             break;
     }
     const std::vector<double> breakpoints = input_breakpoints(scene);
