@@ -40,15 +40,21 @@ struct Row {
     long rhs, jac, steps;
     double err_eps, err_phi_deg, err_pos_m;
     std::string note;
+    double err_window_eps = -1;  // (c): max over 1 s windows of |mean eps_T - the reference's|
 };
 
 void print_table(const std::string& title, const std::vector<Row>& rows) {
-    std::printf("\n### %s\n\n| method | tolerance / step | wall s | RHS | Jacobians | steps | max err eps_T | max err phi1 (deg) | err positions (m) |\n"
-                "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n", title.c_str());
+    const bool windows = std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.err_window_eps >= 0; });
+    std::printf("\n### %s\n\n| method | tolerance / step | wall s | RHS | Jacobians | steps | max err eps_T | max err phi1 (deg) | err positions (m) |%s\n"
+                "| --- | --- | --- | --- | --- | --- | --- | --- | --- |%s\n", title.c_str(),
+                windows ? " window-mean err eps_T |" : "", windows ? " --- |" : "");
     for (const Row& r : rows) {
-        std::printf("| %s | %.0e | %.3f | %ld | %ld | %ld | %.2e | %s | %s |%s\n", r.method.c_str(), r.tol, r.wall_s, r.rhs,
+        char window[32] = "";
+        if (windows) std::snprintf(window, sizeof window, " %.2e |", r.err_window_eps);
+        std::printf("| %s | %.0e | %.3f | %ld | %ld | %ld | %.2e | %s | %s |%s%s\n", r.method.c_str(), r.tol, r.wall_s, r.rhs,
                     r.jac, r.steps, r.err_eps, r.err_phi_deg < 0 ? "-" : (std::to_string(r.err_phi_deg)).c_str(),
-                    r.err_pos_m < 0 ? "-" : (std::to_string(r.err_pos_m)).c_str(), r.note.empty() ? "" : (" " + r.note).c_str());
+                    r.err_pos_m < 0 ? "-" : (std::to_string(r.err_pos_m)).c_str(), window,
+                    r.note.empty() ? "" : (" " + r.note).c_str());
     }
     std::fflush(stdout);
 }
@@ -323,6 +329,56 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
     return rows;
 }
 
+// (c) the Fig 13 transient: 30 s from the initial web at 1600 m/min, E -15 % for 3 s from t = 5 s.
+// Pointwise errors over 30 s mostly measure which attach sequence a run took (P15's history
+// dependence); the target's measure is the window mean of eps_T (1 s windows, as the figures'
+// running means).
+std::vector<Row> scenario_c() {
+    Scene s;
+    s.name = "wp_c";
+    s.machine.speed_m_per_s = 1600.0 / 60.0;
+    s.perturbations.push_back({PerturbedQuantity::youngs_modulus, RampShape::step, 5.0, 3.0, 0.0, 0.85});
+    s.time.end_s = 30.0;
+    s.time.sample_interval_s = 1e-3;
+    auto window_error = [](const FullRun& run, const FullRun& ref) {
+        const std::size_t per = 1000, n = std::min(run.rec.eps.size(), ref.rec.eps.size()) / per;
+        double worst = 0;
+        for (std::size_t w = 0; w < n; ++w) {
+            double a = 0, b = 0;
+            for (std::size_t i = w * per; i < (w + 1) * per; ++i) a += run.rec.eps[i], b += ref.rec.eps[i];
+            worst = std::max(worst, std::abs(a - b) / per);
+        }
+        return worst;
+    };
+    auto adaptive = [&](IntegratorKind kind, int stages, double rtol) {
+        Scene r = s;
+        r.numerics.integrator = kind;
+        r.numerics.stages = stages;
+        r.numerics.rtol = rtol;
+        return r;
+    };
+    // Reference: gbs with 6 lines at rtol 1e-10; its check, gbs with 4 lines at 1e-9.
+    const FullRun ref = full_run(adaptive(IntegratorKind::gbs, 6, 1e-10));
+    std::vector<Row> rows;
+    auto add = [&](const std::string& name, double tol, const FullRun& run) {
+        Row row = compare(name, tol, run, ref);
+        row.err_window_eps = window_error(run, ref);
+        if (run.result.status != "transient" && run.result.status != "steady") row.note += " status " + run.result.status;
+        rows.push_back(row);
+    };
+    add("reference check: gbs k<=4", 1e-9, full_run(adaptive(IntegratorKind::gbs, 4, 1e-9)));
+    {
+        Scene r = s;
+        r.numerics.integrator = IntegratorKind::richardson_euler;
+        const FullRun re = full_run(r);
+        add("richardson_euler m=2", re.result.macro_step_s, re);
+    }
+    for (double rtol : {1e-5, 1e-6, 1e-7}) add("gbs k<=4", rtol, full_run(adaptive(IntegratorKind::gbs, 4, rtol)));
+    for (double rtol : {1e-6, 1e-8}) add("rkc", rtol, full_run(adaptive(IntegratorKind::rkc, 4, rtol)));
+    add("seulex k=4", 1e-6, full_run(adaptive(IntegratorKind::seulex, 4, 1e-6)));
+    return rows;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -354,14 +410,9 @@ int main(int argc, char** argv) {
         }
     }
     if (which.find('c') != std::string::npos) {
-        Scene s;
-        s.name = "wp_c";
-        s.machine.speed_m_per_s = 1600.0 / 60.0;
-        s.perturbations.push_back({PerturbedQuantity::youngs_modulus, RampShape::step, 5.0, 3.0, 0.0, 0.85});
-        s.time.end_s = 30.0;
-        s.time.sample_interval_s = 1e-3;
-        const auto rows = scenario_events(s, 0.0, {1e-6, 1e-7}, 1e-9, {1.0});
-        print_table("(c) Fig 13 transient, 30 s, N = 40 (reference: seulex rtol 1e-9)", rows);
+        const auto rows = scenario_c();
+        print_table("(c) Fig 13 transient, 30 s, N = 40 (reference: gbs 6 lines, rtol 1e-10)", rows);
+        plot("work_precision_c.png", "(c) Fig 13 transient, 30 s, N = 40", rows);
     }
     return 0;
 }

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "cli_helpers.hpp"
 #include "model/model.hpp"
@@ -41,14 +42,19 @@ Scene stress_scene(int nodes, double nu, double speed_m_per_min) {
 
 }  // namespace
 
-TEST(Stress, AdaptiveStepperNeverDivergesOnPhysicalParameters) {
+namespace {
+
+// Runs the grid N x nu x speed with an adaptive integrator at rtol 1e-5, printing a table; no run
+// may diverge, no sample may be non-finite, and every run must reach its end (51 samples).
+void expect_never_diverges(IntegratorKind kind, const std::vector<int>& node_counts, bool skip_160_at_nu_100) {
     std::printf("| N | nu m^2/s | speed m/min | status | steps | rejected | wall s |\n| --- | --- | --- | --- | --- | --- | --- |\n");
-    for (int n : {10, 40, 160, 640})
+    for (int n : node_counts)
         for (double nu : {1.0, 10.0, 100.0})
             for (double v : {500.0, 1500.0, 2500.0}) {
                 Scene s = stress_scene(n, nu, v);
-                if (n < min_nodes_to_adhere(s)) continue;  // rejected as input: see the test below
-                s.numerics.integrator = IntegratorKind::seulex;
+                if (n < min_nodes_to_adhere(s)) continue;  // rejected as input: see the cascade test below
+                if (skip_160_at_nu_100 && n == 160 && nu == 100.0) continue;
+                s.numerics.integrator = kind;
                 s.numerics.rtol = 1e-5;
                 FiniteCheck check;
                 const RunResult r = simulate(s, {&check});
@@ -60,22 +66,19 @@ TEST(Stress, AdaptiveStepperNeverDivergesOnPhysicalParameters) {
             }
 }
 
+}  // namespace
+
+TEST(Stress, AdaptiveStepperNeverDivergesOnPhysicalParameters) {
+    expect_never_diverges(IntegratorKind::seulex, {10, 40, 160, 640}, false);
+}
+
 // gbs is explicit: its step is capped at the stability bound of the estimated spectral radius, so
 // it must not diverge either. N = 640 and N = 160 at nu = 100 need steps of nanoseconds (minutes).
-TEST(Stress, GbsNeverDivergesOnPhysicalParameters) {
-    for (int n : {10, 40, 160})
-        for (double nu : {1.0, 10.0, 100.0})
-            for (double v : {500.0, 1500.0, 2500.0}) {
-                Scene s = stress_scene(n, nu, v);
-                if (n < min_nodes_to_adhere(s) || (n == 160 && nu == 100.0)) continue;
-                s.numerics.integrator = IntegratorKind::gbs;
-                s.numerics.rtol = 1e-5;
-                FiniteCheck check;
-                const RunResult r = simulate(s, {&check});
-                EXPECT_NE(r.status, "diverged") << "N=" << n << " nu=" << nu << " v=" << v << ": " << r.message;
-                EXPECT_TRUE(check.finite);
-                EXPECT_EQ(check.samples, 51);
-            }
+TEST(Stress, GbsNeverDivergesOnPhysicalParameters) { expect_never_diverges(IntegratorKind::gbs, {10, 40, 160}, true); }
+
+// rkc's stage count grows with the spectral radius (s ~ sqrt(h rho)), so it covers the whole grid.
+TEST(Stress, RkcNeverDivergesOnPhysicalParameters) {
+    expect_never_diverges(IntegratorKind::rkc, {10, 40, 160, 640}, false);
 }
 
 TEST(Stress, ExplicitSchemeAtItsAutomaticStepStaysStable) {
@@ -84,8 +87,10 @@ TEST(Stress, ExplicitSchemeAtItsAutomaticStepStaysStable) {
         for (double nu : {1.0, 10.0, 100.0})
             for (double v : {500.0, 2500.0}) {
                 if (n < min_nodes_to_adhere(stress_scene(n, nu, v))) continue;
+                Scene s = stress_scene(n, nu, v);
+                s.numerics.integrator = IntegratorKind::richardson_euler;
                 FiniteCheck check;
-                const RunResult r = simulate(stress_scene(n, nu, v), {&check});
+                const RunResult r = simulate(s, {&check});
                 EXPECT_NE(r.status, "diverged") << "N=" << n << " nu=" << nu << " v=" << v << ": " << r.message;
                 EXPECT_TRUE(check.finite);
             }
