@@ -61,7 +61,7 @@ void print_table(const std::string& title, const std::vector<Row>& rows) {
 
 // Log-log plot of eps_T error against wall time, one polyline per method.
 void plot(const std::string& path, const std::string& title, const std::vector<Row>& rows) {
-    const int W = 900, H = 600, ml = 90, mr = 220, mt = 50, mb = 70;
+    const int W = 1000, H = 600, ml = 90, mr = 300, mt = 50, mb = 70;
     cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
     cairo_t* cr = cairo_create(surf);
     cairo_set_source_rgb(cr, 1, 1, 1);
@@ -103,11 +103,14 @@ void plot(const std::string& path, const std::string& title, const std::vector<R
     std::map<std::string, std::vector<const Row*>> by;
     for (const Row& r : rows)
         if (r.err_eps > 0 && std::isfinite(r.err_eps)) by[r.method].push_back(&r);
-    const double colors[][3] = {{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
-                                {0.58, 0.4, 0.74},  {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}};
+    // Okabe-Ito, then black and grey: one colour per method up to ten (the table has at most nine).
+    const double colors[][3] = {{0.90, 0.62, 0.0}, {0.34, 0.71, 0.91}, {0.0, 0.62, 0.45}, {0.94, 0.89, 0.26},
+                                {0.0, 0.45, 0.70}, {0.84, 0.37, 0.0},  {0.80, 0.47, 0.65}, {0.0, 0.0, 0.0},
+                                {0.55, 0.55, 0.55}, {0.45, 0.25, 0.10}};
+    constexpr int kColors = sizeof colors / sizeof colors[0];
     int ci = 0, li = 0;
     for (auto& [name, pts] : by) {
-        const double* c = colors[ci++ % 7];
+        const double* c = colors[ci++ % kColors];
         cairo_set_source_rgb(cr, c[0], c[1], c[2]);
         cairo_set_line_width(cr, 2);
         std::sort(pts.begin(), pts.end(), [](const Row* a, const Row* b) { return a->wall_s < b->wall_s; });
@@ -120,7 +123,11 @@ void plot(const std::string& path, const std::string& title, const std::vector<R
             cairo_arc(cr, X(p->wall_s), Y(p->err_eps), 4, 0, 2 * M_PI);
             cairo_fill(cr);
         }
-        cairo_move_to(cr, W - mr + 15, mt + 20 + 20 * li++);
+        const double ly = mt + 20 + 20 * li++;
+        cairo_move_to(cr, W - mr + 12, ly - 4);
+        cairo_line_to(cr, W - mr + 32, ly - 4);
+        cairo_stroke(cr);
+        cairo_move_to(cr, W - mr + 38, ly);
         cairo_show_text(cr, name.c_str());
     }
     cairo_destroy(cr);
