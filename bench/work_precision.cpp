@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "frozen_web.hpp"
@@ -314,24 +315,17 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
         s.numerics.rtol = rtol;
         rows.push_back(compare("seulex k=4", rtol, full_run(s, &start), ref));
     }
-    Scene g = scene;
-    g.numerics.integrator = IntegratorKind::gbs;
-    g.numerics.stages = 4;
-    for (double rtol : rtols) {
-        g.numerics.rtol = rtol;
-        const FullRun run = full_run(g, &start);
-        Row row = compare("gbs k<=4", rtol, run, ref);
-        row.note += (row.note.empty() ? "" : "; ") + ("rejected " + std::to_string(run.result.rejected_steps));
-        rows.push_back(row);
-    }
-    Scene c = scene;
-    c.numerics.integrator = IntegratorKind::rkc;
-    for (double rtol : rtols) {
-        c.numerics.rtol = rtol;
-        const FullRun run = full_run(c, &start);
-        Row row = compare("rkc", rtol, run, ref);
-        row.note += (row.note.empty() ? "" : "; ") + ("rejected " + std::to_string(run.result.rejected_steps));
-        rows.push_back(row);
+    for (const auto& [kind, name] : {std::pair{IntegratorKind::gbs, "gbs k<=4"}, std::pair{IntegratorKind::rkc, "rkc"}}) {
+        Scene e = scene;
+        e.numerics.integrator = kind;
+        e.numerics.stages = 4;
+        for (double rtol : rtols) {
+            e.numerics.rtol = rtol;
+            const FullRun run = full_run(e, &start);
+            Row row = compare(name, rtol, run, ref);
+            row.note += (row.note.empty() ? "" : "; ") + ("rejected " + std::to_string(run.result.rejected_steps));
+            rows.push_back(row);
+        }
     }
     return rows;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <gtest/gtest.h>
 
 #include "integrate/ode_system.hpp"
 #include "integrate/stepper.hpp"
@@ -109,6 +110,19 @@ inline ReferenceComparison compare_through_attach_events(IntegratorKind candidat
     for (std::size_t i = 0; i < std::min(ref.eps.size(), cand.eps.size()); ++i)
         c.worst_eps_T = std::max(c.worst_eps_T, std::abs(ref.eps[i] - cand.eps[i]));
     return c;
+}
+
+// The candidate must not diverge, must sample as the reference does, take the same attach events
+// and end with the same nodes, and stay within 1e-7 of the reference in eps_T.
+inline void expect_agreement_through_attach_events(IntegratorKind candidate, const char* name) {
+    const ReferenceComparison c = compare_through_attach_events(candidate);
+    ASSERT_EQ(c.candidate.status == "diverged", false) << c.candidate.message;
+    ASSERT_EQ(c.reference_samples, c.candidate_samples);
+    std::printf("richardson_euler %ld steps, %s %ld steps (%ld rejected); max |eps_T difference| %.2e\n",
+                c.reference.steps, name, c.candidate.steps, c.candidate.rejected_steps, c.worst_eps_T);
+    EXPECT_EQ(c.reference.final_state.attachments, c.candidate.final_state.attachments);
+    EXPECT_EQ(c.reference.final_state.nodes, c.candidate.final_state.nodes);
+    EXPECT_LT(c.worst_eps_T, 1e-7);
 }
 
 }  // namespace opendraw::testing

@@ -130,14 +130,7 @@ TEST(Gbs, CopesWithStabilityBoundStepsOnAStiffProblem) {
 }
 
 TEST(Gbs, AgreesWithTheReferenceSchemeThroughAttachEvents) {
-    const ReferenceComparison c = compare_through_attach_events(IntegratorKind::gbs);
-    ASSERT_EQ(c.candidate.status == "diverged", false) << c.candidate.message;
-    ASSERT_EQ(c.reference_samples, c.candidate_samples);
-    std::printf("richardson_euler %ld steps, gbs %ld steps (%ld rejected); max |eps_T difference| %.2e\n",
-                c.reference.steps, c.candidate.steps, c.candidate.rejected_steps, c.worst_eps_T);
-    EXPECT_EQ(c.reference.final_state.attachments, c.candidate.final_state.attachments);
-    EXPECT_EQ(c.reference.final_state.nodes, c.candidate.final_state.nodes);
-    EXPECT_LT(c.worst_eps_T, 1e-7);
+    expect_agreement_through_attach_events(IntegratorKind::gbs, "gbs");
 }
 
 // Issue 4, deliverable 3: the event is placed at the method's accuracy, not the interpolant's.

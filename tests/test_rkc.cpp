@@ -102,14 +102,7 @@ TEST(Rkc, LocatesAnEventAtTheMethodsAccuracy) {
 }
 
 TEST(Rkc, AgreesWithTheReferenceSchemeThroughAttachEvents) {
-    const ReferenceComparison c = compare_through_attach_events(IntegratorKind::rkc);
-    ASSERT_EQ(c.candidate.status == "diverged", false) << c.candidate.message;
-    ASSERT_EQ(c.reference_samples, c.candidate_samples);
-    std::printf("richardson_euler %ld steps, rkc %ld steps (%ld rejected); max |eps_T difference| %.2e\n",
-                c.reference.steps, c.candidate.steps, c.candidate.rejected_steps, c.worst_eps_T);
-    EXPECT_EQ(c.reference.final_state.attachments, c.candidate.final_state.attachments);
-    EXPECT_EQ(c.reference.final_state.nodes, c.candidate.final_state.nodes);
-    EXPECT_LT(c.worst_eps_T, 1e-7);
+    expect_agreement_through_attach_events(IntegratorKind::rkc, "rkc");
 }
 
 // Fig 8 (top) and Fig 9 at N = 40 through rkc (rtol 1e-6).
