@@ -91,7 +91,7 @@ if(OPENDRAW_PEERS)
   find_library(SUNDIALS_NVECSERIAL sundials_nvecserial REQUIRED)
   find_library(SUNDIALS_SUNMATRIXBAND sundials_sunmatrixband REQUIRED)
   find_library(SUNDIALS_SUNLINSOLBAND sundials_sunlinsolband REQUIRED)
-  target_sources(bench_work_precision PRIVATE bench/peers.cpp)
+  target_sources(bench_work_precision PRIVATE bench/peers.cpp bench/cvode_session.cpp bench/cvode_events.cpp)
   # Boost 1.74's ublas (rosenbrock4) uses std::allocator::construct, removed in C++20.
   set_source_files_properties(bench/peers.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
   target_compile_definitions(bench_work_precision PRIVATE OPENDRAW_HAVE_PEERS NDEBUG BOOST_UBLAS_NDEBUG)

@@ -1,23 +1,18 @@
 #include "peers.hpp"
 
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_band.h>
-#include <sunmatrix/sunmatrix_band.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
 
-
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/ublas/matrix.hpp>
 #include <boost/numeric/ublas/vector.hpp>
 
+#include "cvode_session.hpp"
 #include "integrate/banded.hpp"
+#include "scaled_system.hpp"
 
 namespace opendraw::bench {
 
@@ -26,53 +21,6 @@ namespace {
 namespace odeint = boost::numeric::odeint;
 namespace ublas = boost::numeric::ublas;
 using Clock = std::chrono::steady_clock;
-
-// The system in the scaled variable z = y / scale, for every peer. It is an OdeSystem itself
-// so that banded_fd_jacobian can difference it directly in z (rosenbrock4's Jacobian).
-class Scaled final : public OdeSystem {
-public:
-    Scaled(OdeSystem& sys, const Eigen::VectorXd& scale, long& rhs)
-        : sys_(sys), s_(scale), inv_s_(scale.cwiseInverse()), rhs_(rhs), y_(scale.size()), f_(scale.size()) {}
-
-    int dim() const { return static_cast<int>(s_.size()); }
-    const Eigen::VectorXd& scale() const { return s_; }
-
-    // dz = f(t, z * scale) / scale; false if the derivative is not finite (nothing written then).
-    bool eval(double t, const double* z, double* dz) {
-        y_ = Eigen::Map<const Eigen::VectorXd>(z, dim()).cwiseProduct(s_);
-        sys_.derivative(t, y_, f_);
-        ++rhs_;
-        if (!f_.allFinite()) return false;
-        Eigen::Map<Eigen::VectorXd>(dz, dim()) = f_.cwiseProduct(inv_s_);
-        return true;
-    }
-    // For odeint, which has no recoverable-failure path: a NaN error estimate would be accepted.
-    void eval_or_throw(double t, const double* z, double* dz) {
-        if (!eval(t, z, dz)) throw std::runtime_error("derivative not finite at t = " + std::to_string(t));
-    }
-
-    void derivative(double t, const Eigen::VectorXd& z, Eigen::VectorXd& dz) override {
-        dz.resize(dim());
-        eval_or_throw(t, z.data(), dz.data());
-    }
-    BandStructure band_structure() const override {
-        BandStructure b = sys_.band_structure();
-        if (static_cast<int>(b.order.size()) != dim()) {  // none declared: one full band in state order
-            b.order.resize(dim());
-            for (int i = 0; i < dim(); ++i) b.order[i] = i;
-            b.lower = b.upper = dim() - 1;
-        }
-        return b;
-    }
-    // z is already in natural units.
-    Eigen::VectorXd state_scales(const Eigen::VectorXd&) const override { return Eigen::VectorXd::Ones(dim()); }
-
-private:
-    OdeSystem& sys_;
-    Eigen::VectorXd s_, inv_s_;
-    long& rhs_;
-    Eigen::VectorXd y_, f_;
-};
 
 // Output times as odeint wants them: the start time first, then the outputs after it.
 // Outputs at t0 itself are answered with y0 before the integration (n_at_start of them).
@@ -212,107 +160,21 @@ void run_rosenbrock4(Scaled& sc, double t0, const Eigen::VectorXd& z0, const Tim
 
 // ---- CVODE ----
 
-struct CvodeData {
-    Scaled* sc;
-    const std::vector<int>* order;
-    Eigen::VectorXd z, dz;  // state order
-    std::string failure;    // exception text from the user's derivative
-};
-
-// z in banded order <-> z in state order: the band matrix is only right in the banded order.
-int cvode_rhs(sunrealtype t, N_Vector zb, N_Vector dzb, void* user) {
-    auto& d = *static_cast<CvodeData*>(user);
-    const double* in = N_VGetArrayPointer(zb);
-    double* out = N_VGetArrayPointer(dzb);
-    const std::vector<int>& order = *d.order;
-    const int n = static_cast<int>(order.size());
-    for (int b = 0; b < n; ++b) d.z[order[b]] = in[b];
-    try {
-        if (!d.sc->eval(t, d.z.data(), d.dz.data())) return 1;  // recoverable: CVODE cuts the step
-    } catch (const std::exception& e) {
-        d.failure = e.what();  // never unwind through C
-        return -1;
-    }
-    for (int b = 0; b < n; ++b) out[b] = d.dz[order[b]];
-    return 0;
-}
-
-void cvode_error_handler(int, const char* module, const char* function, char* msg, void* user) {
-    auto& text = *static_cast<std::string*>(user);  // keep the last message instead of printing it
-    text = std::string(module) + "/" + function + ": " + msg;
-}
-
-// Owns every SUNDIALS object of one run, freed in reverse order even on error.
-struct CvodeResources {
-    SUNContext ctx = nullptr;
-    N_Vector z = nullptr;
-    SUNMatrix A = nullptr;
-    SUNLinearSolver LS = nullptr;
-    void* mem = nullptr;
-    ~CvodeResources() {
-        if (mem) CVodeFree(&mem);
-        if (LS) SUNLinSolFree(LS);
-        if (A) SUNMatDestroy(A);
-        if (z) N_VDestroy(z);
-        if (ctx) SUNContext_Free(&ctx);
-    }
-};
-
 void run_cvode(Scaled& sc, double t0, const Eigen::VectorXd& z0, const std::vector<double>& t_out,
                std::size_t n_at_start, double rtol, PeerRun& run) {
-    const BandStructure band = sc.band_structure();
-    const int n = sc.dim();
-    CvodeData data{&sc, &band.order, Eigen::VectorXd(n), Eigen::VectorXd(n), {}};
-    std::string message;
-    CvodeResources res;
-    auto check = [&](int flag, const char* what) {
-        if (flag < 0) {
-            std::string text = std::string(what) + " failed: " + CVodeGetReturnFlagName(flag);
-            if (!message.empty()) text += " (" + message + ")";
-            if (!data.failure.empty()) text += " (derivative: " + data.failure + ")";
-            throw std::runtime_error(text);
-        }
-    };
-    auto need = [](const void* p, const char* what) {
-        if (!p) throw std::runtime_error(std::string(what) + " failed");
-    };
-
-    if (SUNContext_Create(nullptr, &res.ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
-    res.z = N_VNew_Serial(n, res.ctx);
-    need(res.z, "N_VNew_Serial");
-    double* zb = N_VGetArrayPointer(res.z);
-    for (int b = 0; b < n; ++b) zb[b] = z0[band.order[b]];
-    res.mem = CVodeCreate(CV_BDF, res.ctx);
-    need(res.mem, "CVodeCreate");
-    check(CVodeSetErrHandlerFn(res.mem, cvode_error_handler, &message), "CVodeSetErrHandlerFn");
-    check(CVodeInit(res.mem, cvode_rhs, t0, res.z), "CVodeInit");
-    check(CVodeSetUserData(res.mem, &data), "CVodeSetUserData");
-    check(CVodeSStolerances(res.mem, 0.0, rtol), "CVodeSStolerances");
-    res.A = SUNBandMatrix(n, band.upper, band.lower, res.ctx);  // (N, mu, ml); storage for LU fill-in included
-    need(res.A, "SUNBandMatrix");
-    res.LS = SUNLinSol_Band(res.z, res.A, res.ctx);
-    need(res.LS, "SUNLinSol_Band");
-    check(CVodeSetLinearSolver(res.mem, res.LS, res.A), "CVodeSetLinearSolver");  // no Jacobian fn: band DQ
-    check(CVodeSetMaxNumSteps(res.mem, 10'000'000), "CVodeSetMaxNumSteps");
-
+    CvodeSession cv(sc, t0, z0, rtol);
     // CVODE's own counters (the same calls sc counts: CVODE is its only caller here).
     auto collect_counts = [&] {
-        long nfe = 0, nfe_ls = 0, nje = 0, nst = 0;
-        CVodeGetNumRhsEvals(res.mem, &nfe);
-        CVodeGetNumLinRhsEvals(res.mem, &nfe_ls);  // difference quotients of the band Jacobian
-        CVodeGetNumJacEvals(res.mem, &nje);
-        CVodeGetNumSteps(res.mem, &nst);
-        run.rhs = nfe + nfe_ls;
-        run.jacobians = nje;
-        run.steps = nst;
+        const CvodeCounts c = cv.counts();
+        run.rhs = c.rhs;
+        run.jacobians = c.jacobians;
+        run.steps = c.steps;
     };
-    Eigen::VectorXd y(n);
     try {
         for (std::size_t k = n_at_start; k < t_out.size(); ++k) {
             double t_reached = t0;
-            check(CVode(res.mem, t_out[k], res.z, &t_reached, CV_NORMAL), "CVode");
-            for (int b = 0; b < n; ++b) y[band.order[b]] = zb[b] * sc.scale()[band.order[b]];
-            run.at_outputs.push_back(y);
+            cv.advance(t_out[k], t_reached);
+            run.at_outputs.push_back(cv.state());
         }
     } catch (...) {
         collect_counts();

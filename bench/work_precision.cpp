@@ -2,7 +2,8 @@
 // tolerance, side by side in one process.
 //   (a) a settled web with its node count frozen (no events), 10 ms, N = 40 and N = 160;
 //       the library peers (Boost odeint, SUNDIALS CVODE) run here when built with OPENDRAW_PEERS;
-//   (b) the steady state with release and attach events, 0.1 s from the initial state;
+//   (b) the steady state with release and attach events, 0.1 s from the settled web; with the
+//       peers, CVODE with its root finding on the event conditions (odeint locates no events);
 //   (c) the Fig 13 transient, 30 s at N = 40 (only with the argument "c": minutes).
 // The argument picks scenarios ("ab" by default); "40" in it skips N = 160.
 // Prints markdown tables and writes work_precision_<scenario>.png (error against wall time).
@@ -23,6 +24,7 @@
 #include "integrate/richardson_euler.hpp"
 #include "integrate/runge_kutta_chebyshev.hpp"
 #ifdef OPENDRAW_HAVE_PEERS
+#include "cvode_events.hpp"
 #include "peers.hpp"
 #endif
 
@@ -288,7 +290,7 @@ Row compare(const std::string& method, double tol, const FullRun& run, const Ful
 // release and attach are regular; from the straight initial web a node can graze roll 2, and
 // whether it touches then hangs on 1e-9 m, which no tolerance study can compare across).
 std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<double>& rtols, double ref_rtol,
-                                 const std::vector<double>& re_step_factors) {
+                                 const std::vector<double>& re_step_factors, const std::vector<double>& peer_rtols) {
     std::vector<Row> rows;
     WebState start;
     {
@@ -327,6 +329,23 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
             rows.push_back(row);
         }
     }
+#ifdef OPENDRAW_HAVE_PEERS
+    for (double rtol : peer_rtols) {
+        const EventPeerRun pr = run_cvode_with_events(scene, start, rtol);
+        FullRun run;
+        run.rec.eps = pr.eps_T;
+        run.rec.phi1 = pr.phi1_deg;
+        run.final_state = pr.final_state;
+        run.result.wall_s = pr.wall_s;
+        run.result.rhs_evaluations = pr.rhs;
+        run.result.jacobian_evaluations = pr.jacobians;
+        run.result.steps = pr.steps;
+        Row row = compare("cvode_bdf_band roots", rtol, run, ref);
+        if (!pr.error.empty()) row.note += (row.note.empty() ? "" : "; ") + pr.error;
+        if (pr.late_events > 0) row.note += (row.note.empty() ? "" : "; ") + ("missed by root finding " + std::to_string(pr.late_events));
+        rows.push_back(row);
+    }
+#endif
     return rows;
 }
 
@@ -402,9 +421,11 @@ int main(int argc, char** argv) {
             s.time.end_s = 0.3;
             s.time.sample_interval_s = 1e-4;
             // richardson_euler converges at first order through events (they fall on substeps), so
-            // its rows span a wide range of steps; at N = 160 each halving costs minutes.
-            const std::vector<double> factors = n == 40 ? std::vector<double>{1.0, 0.25, 1.0 / 16, 1.0 / 64} : std::vector<double>{1.0, 0.5};
-            const auto rows = scenario_events(s, 0.2, {1e-5, 1e-6, 1e-7, 1e-8}, 1e-10, factors);
+            // its rows span a wide range of steps, down to one that meets the target's accuracy
+            // (at N = 160 the last row alone takes minutes).
+            const std::vector<double> factors = n == 40 ? std::vector<double>{1.0, 0.25, 1.0 / 16, 1.0 / 64}
+                                                        : std::vector<double>{1.0, 0.5, 0.25, 1.0 / 16};
+            const auto rows = scenario_events(s, 0.2, {1e-5, 1e-6, 1e-7, 1e-8}, 1e-10, factors, {1e-6, 1e-7, 1e-8, 1e-9, 1e-10});
             print_table("(b) steady state with events, 0.2-0.3 s, N = " + std::to_string(n) +
                             " (reference: seulex 6 stages, rtol 1e-10)", rows);
             plot("work_precision_b_N" + std::to_string(n) + ".png", "(b) steady state with events, 0.1 s, N = " + std::to_string(n), rows);
