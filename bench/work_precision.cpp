@@ -290,7 +290,8 @@ Row compare(const std::string& method, double tol, const FullRun& run, const Ful
 // release and attach are regular; from the straight initial web a node can graze roll 2, and
 // whether it touches then hangs on 1e-9 m, which no tolerance study can compare across).
 std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<double>& rtols, double ref_rtol,
-                                 const std::vector<double>& re_step_factors, const std::vector<double>& peer_rtols) {
+                                 const std::vector<double>& re_step_factors,
+                                 [[maybe_unused]] const std::vector<double>& peer_rtols) {
     std::vector<Row> rows;
     WebState start;
     {
