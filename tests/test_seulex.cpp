@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "integrate/linear_implicit_extrapolation.hpp"
 #include "sim/simulation.hpp"
@@ -42,4 +43,59 @@ TEST(Seulex, AgreesWithTheReferenceSchemeThroughAttachEvents) {
     EXPECT_EQ(c.reference.final_state.attachments, c.candidate.final_state.attachments);
     EXPECT_EQ(c.reference.final_state.nodes, c.candidate.final_state.nodes);
     EXPECT_LT(c.worst_eps_T, 1e-7);
+}
+
+namespace {
+
+// The damped oscillator in the reduced (q, v) form the web uses.
+struct SecondOrderOscillator final : DampedOscillator {
+    SecondOrderStructure second_order_structure() const override { return {{0}, {1}, {}, 0, 0}; }
+};
+
+struct ReuseRun {
+    int steps = 0;
+    long jacobians = 0;
+    double error = 0;
+};
+
+ReuseRun run_to(OdeSystem& sys, double rtol, double t_end, Eigen::VectorXd y,
+                const std::function<Eigen::VectorXd(double)>& exact) {
+    LinearImplicitExtrapolation stepper(4, rtol, 1e-3);
+    ReuseRun r;
+    Eigen::VectorXd f;
+    double t = 0.0;
+    while (t < t_end) {
+        sys.derivative(t, y, f);
+        t += stepper.step(sys, t, y, f, t_end - t).dt_taken;
+        ++r.steps;
+    }
+    r.jacobians = stepper.jacobian_evaluations();
+    r.error = (y - exact(t_end)).cwiseAbs().maxCoeff();
+    return r;
+}
+
+}  // namespace
+
+// The Jacobians of these problems do not change along the solution, so a reused one is exact. At
+// rtol 1e-6 and below the stepper must keep it for several steps (at 1e-4 the steps run near the
+// renewal threshold of the error model and it need not), and at every tolerance the error must
+// still meet it, in the full banded form and in the reduced second-order form.
+TEST(Seulex, ReusesItsJacobianAcrossStepsAndStillMeetsItsTolerance) {
+    for (double rtol : {1e-4, 1e-6, 1e-8}) {
+        ProtheroRobinson pr(1e6);
+        const ReuseRun a = run_to(pr, rtol, 2.0, Eigen::VectorXd::Ones(1),
+                                  [](double t) { return Eigen::VectorXd::Constant(1, std::cos(t)); });
+        SecondOrderOscillator osc;
+        const ReuseRun b = run_to(osc, rtol, 2.0, Eigen::Vector2d(1.0, 0.0),
+                                  [&](double t) { return Eigen::VectorXd(osc.exact(t)); });
+        std::printf("rtol %.0e: Prothero-Robinson %d steps, %ld Jacobians, error %.2e; oscillator %d steps, %ld "
+                    "Jacobians, error %.2e\n", rtol, a.steps, a.jacobians, a.error, b.steps, b.jacobians, b.error);
+        for (const ReuseRun& r : {a, b}) {
+            EXPECT_LE(r.jacobians, r.steps);
+            if (rtol <= 1e-6) {
+                EXPECT_LE(4 * r.jacobians, r.steps);
+            }
+            EXPECT_LT(r.error, 10 * rtol);
+        }
+    }
 }

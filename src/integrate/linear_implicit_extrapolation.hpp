@@ -2,6 +2,7 @@
 // stiff damping and bond forces are treated through the banded Jacobian, so the step is set by
 // accuracy (rtol) instead of the explicit stability limit a0^2 / (2 nu). Events are located on
 // the step's cubic Hermite interpolant by the Illinois method and the step is cut there.
+// The Jacobian is kept across steps while it stays a good approximation (see step()).
 #pragma once
 
 #include <Eigen/Core>
@@ -28,11 +29,21 @@ private:
                   Eigen::VectorXd& out);
     // One linear solve (I - h J) delta = r, in place on r (state order).
     void solve_step(double h, Eigen::VectorXd& r);
+    // Takes the system's band structure; true if it differs from the one the Jacobian was made for.
+    bool update_structure(const OdeSystem& sys, const Eigen::VectorXd& y);
+    void compute_jacobian(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0);
+    // Root-mean-square of v against rtol times the state scales.
+    double scaled_norm(const Eigen::VectorXd& v) const;
 
     int k_;
     double rtol_;
     double h_next_;
     long rhs_ = 0, jacobians_ = 0, rejected_ = 0;
+    // Jacobian reuse: accepted steps since it was computed (-1: none valid for the system as it
+    // is); the error model err = fresh_error H^k + stale_error age, fitted on the last attempts.
+    int jacobian_age_ = -1;
+    double fresh_error_ = 0.0, stale_error_ = 0.0;
+    Eigen::Index dim_ = -1;
     // Full banded form, or the reduced form of a second-order system (solve for v only).
     BandStructure band_;
     BandMatrix J_, M_;
