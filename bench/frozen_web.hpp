@@ -19,6 +19,9 @@ public:
     explicit NoEvents(OpenDrawSystem& s) : s_(s) {}
     void derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& d) override { s_.derivative(t, y, d); }
     BandStructure band_structure() const override { return s_.band_structure(); }
+    // Events off leave the mechanics as they are: seulex solves the reduced (v only) form here as
+    // in every simulation run.
+    SecondOrderStructure second_order_structure() const override { return s_.second_order_structure(); }
     Eigen::VectorXd state_scales(const Eigen::VectorXd& y) const override { return s_.state_scales(y); }
     OpenDrawSystem& inner() { return s_; }
 
