@@ -22,7 +22,7 @@ constexpr int kRoots = 3;
 // CVODE's root finder can land exactly on a zero of a margin, where the strict conditions of P14
 // and P15 (margin > 0) do not hold yet; near a grazing attach the margin then stays 0 over CVODE's
 // look-ahead and it stops with "root found at and very near t". Roots of margin - kBias hold.
-// (kBias a0 is 4e-15 m at N = 160: the event moves by less than 1e-11 s.)
+// (kBias a0 is 2e-15 m at N = 160, far below the position error of any tolerance run here.)
 constexpr double kBias = 1e-12;
 
 void event_functions(OpenDrawSystem& sys, double t, const Eigen::VectorXd& y, Eigen::VectorXd& work, double* g) {
