@@ -2,7 +2,7 @@
 
 #include <chrono>
 #include <cmath>
-#include <limits>
+#include <algorithm>
 #include <memory>
 #include <stdexcept>
 

@@ -7,6 +7,7 @@
 #include <sunmatrix/sunmatrix_band.h>
 
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace opendraw::bench {
