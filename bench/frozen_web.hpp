@@ -22,6 +22,10 @@ public:
     // Events off leave the mechanics as they are: seulex solves the reduced (v only) form here as
     // in every simulation run.
     SecondOrderStructure second_order_structure() const override { return s_.second_order_structure(); }
+    bool second_order_jacobian(double t, const Eigen::VectorXd& y, BandMatrix& K, BandMatrix& C,
+                               std::vector<Eigen::VectorXd>& other) override {
+        return s_.second_order_jacobian(t, y, K, C, other);
+    }
     Eigen::VectorXd state_scales(const Eigen::VectorXd& y) const override { return s_.state_scales(y); }
     OpenDrawSystem& inner() { return s_; }
 

@@ -5,7 +5,9 @@
 //   (b) the steady state with release and attach events, 0.1 s from the settled web; with the
 //       peers, CVODE with its root finding on the event conditions (odeint locates no events);
 //   (c) the Fig 13 transient, 30 s at N = 40 (only with the argument "c": minutes).
-// The argument picks scenarios ("ab" by default); "40" in it skips N = 160.
+// The argument picks scenarios ("ab" by default); "40" in it skips N = 160. "r" runs (b) at
+// N = 160 with richardson_euler at steps of 1/48 and 1/160 of its stable one (about 40 min),
+// with gbs, seulex and rkc at rtol 1e-6 in the same run, for the ratio at equal accuracy.
 // Prints markdown tables and writes work_precision_<scenario>.png (error against wall time).
 #include <cairo.h>
 
@@ -431,6 +433,16 @@ int main(int argc, char** argv) {
                             " (reference: seulex 6 stages, rtol 1e-10)", rows);
             plot("work_precision_b_N" + std::to_string(n) + ".png", "(b) steady state with events, 0.1 s, N = " + std::to_string(n), rows);
         }
+    }
+    if (which.find('r') != std::string::npos) {
+        Scene s;
+        s.name = "wp_b";
+        s.numerics.nodes = 160;
+        s.time.end_s = 0.3;
+        s.time.sample_interval_s = 1e-4;
+        const auto rows = scenario_events(s, 0.2, {1e-6}, 1e-10, {1.0 / 48, 1.0 / 160}, {});
+        print_table("(b) steady state with events, 0.2-0.3 s, N = 160, richardson_euler at fine steps"
+                    " (reference: seulex 6 stages, rtol 1e-10)", rows);
     }
     if (which.find('c') != std::string::npos) {
         const auto rows = scenario_c();

@@ -2,9 +2,13 @@
 // rotation invariance, and "a zero coefficient is not evaluated".
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "forces/forces.hpp"
@@ -236,4 +240,102 @@ TEST(Model, ZeroCoefficientsSwitchTermsOff) {
     s = Scene{};
     s.forces.bending = false;
     EXPECT_FALSE(make_model(s).bending);
+}
+
+// ---- Analytic Jacobians (forces/*_jacobian), term by term against central differences ----------
+
+namespace {
+
+// Compares J with central differences of the forces `apply` adds, over every node's x, y, vx, vy.
+// Steps: 1e-7 a0 in position, 1e-6 of the speed in velocity. The truncation error is then about
+// (1e-7)^2 of an entry, and rounding about 1e-16 |F| / step, under 1e-8 of the largest entry here;
+// a sign or factor wrong in any one part of a term moves entries by at least 1 % of its largest
+// (the smallest parts, e.g. the geometric stiffness T/l, are 2-8 % of it in this chain). Entries
+// further than two nodes apart must be exactly zero (the band the steppers assume).
+void check_jacobian(Chain& c, const std::function<void(const WebFrame&)>& apply,
+                    const std::function<void(const WebFrame&, ForceJacobian&)>& jacobian, const char* what) {
+    auto forces = [&]() {
+        c.clear();
+        const WebFrame f = c.frame();
+        compute_bond_geometry(f);
+        apply(f);
+        std::vector<double> out(2 * c.n);
+        for (int i = 0; i < c.n; ++i) out[2 * i] = c.fx[i], out[2 * i + 1] = c.fy[i];
+        return out;
+    };
+    ForceJacobian J;
+    J.reset(c.n);
+    {
+        c.clear();
+        const WebFrame f = c.frame();
+        compute_bond_geometry(f);
+        jacobian(f, J);
+    }
+    double largest = 0.0;
+    for (double e : J.dq) largest = std::max(largest, std::abs(e));
+    for (double e : J.dv) largest = std::max(largest, std::abs(e));
+    ASSERT_GT(largest, 0.0) << what;
+    double worst = 0.0;
+    for (int m = 0; m < c.n; ++m)
+        for (int comp = 0; comp < 4; ++comp) {
+            double* coord = comp == 0 ? &c.x[m] : comp == 1 ? &c.y[m] : comp == 2 ? &c.vx[m] : &c.vy[m];
+            const double h = comp < 2 ? 1e-7 * c.a0 : 1e-6 * 20.0;
+            const double keep = *coord;
+            *coord = keep + h;
+            const auto fp = forces();
+            *coord = keep - h;
+            const auto fm = forces();
+            *coord = keep;
+            for (int i = 0; i < c.n; ++i)
+                for (int a = 0; a < 2; ++a) {
+                    const double fd = (fp[2 * i + a] - fm[2 * i + a]) / (2 * h);
+                    if (std::abs(i - m) > ForceJacobian::kReach) {
+                        EXPECT_EQ(fd, 0.0) << what << ": node " << i << " feels node " << m;
+                        continue;
+                    }
+                    const double* block = comp < 2 ? J.q(i, m) : J.v(i, m);
+                    const double an = block[2 * a + comp % 2];
+                    worst = std::max(worst, std::abs(an - fd));
+                    EXPECT_NEAR(an, fd, 1e-7 * largest) << what << ": dF" << (a ? "y" : "x") << "_" << i << "/d"
+                                                        << (comp < 2 ? "" : "v") << (comp % 2 ? "y" : "x") << "_" << m;
+                }
+        }
+    std::printf("%s: largest entry %.3e, worst difference %.2e\n", what, largest, worst);
+}
+
+}  // namespace
+
+TEST(ForceJacobian, KelvinVoigtMatchesCentralDifferences) {  // P7
+    Chain c(9, 5);
+    check_jacobian(c, [&](const WebFrame& f) { add_kelvin_voigt(f, c.lambda.data(), c.damping.data(), c.a0); },
+                   [&](const WebFrame& f, ForceJacobian& J) {
+                       add_kelvin_voigt_jacobian(f, c.lambda.data(), c.damping.data(), c.a0, J);
+                   },
+                   "Kelvin-Voigt");
+}
+
+TEST(ForceJacobian, BendingMatchesCentralDifferences) {  // P8, P9
+    for (auto [elastic, viscous] : {std::pair{true, false}, std::pair{false, true}, std::pair{true, true}}) {
+        Chain c(9, 7);
+        const std::string what = std::string("bending") + (elastic ? " elastic" : "") + (viscous ? " viscous" : "");
+        check_jacobian(c, [&](const WebFrame& f) { add_bending(f, c.kappa_num.data(), c.cvb.data(), elastic, viscous); },
+                       [&](const WebFrame& f, ForceJacobian& J) {
+                           add_bending_jacobian(f, c.kappa_num.data(), c.cvb.data(), elastic, viscous, J);
+                       },
+                       what.c_str());
+    }
+}
+
+TEST(ForceJacobian, AirFrictionGustAndContactMatchCentralDifferences) {  // P11, P12, P13
+    Chain c(9, 11);
+    check_jacobian(c, [&](const WebFrame& f) { add_air_friction(f, 0.3); },
+                   [&](const WebFrame& f, ForceJacobian& J) { add_air_friction_jacobian(f, 0.3, J); }, "air friction");
+    const double ux = std::cos(0.4), uy = std::sin(0.4);
+    check_jacobian(c, [&](const WebFrame& f) { add_air_gust(f, 0.05, ux, uy); },
+                   [&](const WebFrame& f, ForceJacobian& J) { add_air_gust_jacobian(f, 0.05, ux, uy, J); }, "air gust");
+    // A roll centred just off the chain's middle, so that several nodes are inside its radius.
+    const double cx = c.x[4] + 0.004, cy = c.y[4] - 0.03, r = 0.03;
+    check_jacobian(c, [&](const WebFrame& f) { add_roll_contact(f, cx, cy, r, 2.0, 1.5); },
+                   [&](const WebFrame& f, ForceJacobian& J) { add_roll_contact_jacobian(f, cx, cy, r, 2.0, 1.5, J); },
+                   "roll contact");
 }

@@ -28,4 +28,24 @@ void add_kelvin_voigt(const WebFrame& f, const double* lambda, const double* b, 
     }
 }
 
+
+// d/d(r_{j+1} - r_j) of T e: lambda e e^T + (b / l) e (P w)^T + (T / l) P, P = I - e e^T, w the
+// bond's velocity difference (the closing rate turns with e); d/d(v_{j+1} - v_j): b e e^T.
+void add_kelvin_voigt_jacobian(const WebFrame& f, const double* lambda, const double* b, double a0, ForceJacobian& J) {
+    for (int j = 0; j + 1 < f.n; ++j) {
+        const double len = f.bond_len[j];
+        const double ex = f.bond_dx[j] / len, ey = f.bond_dy[j] / len;
+        const double wx = f.vx[j + 1] - f.vx[j], wy = f.vy[j + 1] - f.vy[j];
+        const double closing = wx * ex + wy * ey;
+        const double tension = lambda[j] * (len - a0) + b[j] * closing;
+        const double P[4] = {1.0 - ex * ex, -ex * ey, -ex * ey, 1.0 - ey * ey};
+        const double pwx = P[0] * wx + P[1] * wy, pwy = P[2] * wx + P[3] * wy;
+        const double g = b[j] / len, t = tension / len;
+        const double A[4] = {lambda[j] * ex * ex + g * ex * pwx + t * P[0], lambda[j] * ex * ey + g * ex * pwy + t * P[1],
+                             lambda[j] * ey * ex + g * ey * pwx + t * P[2], lambda[j] * ey * ey + g * ey * pwy + t * P[3]};
+        const double B[4] = {b[j] * ex * ex, b[j] * ex * ey, b[j] * ey * ex, b[j] * ey * ey};
+        add_pair_blocks(J, j, j + 1, A, B);
+    }
+}
+
 }  // namespace opendraw

@@ -104,9 +104,10 @@ bool LinearImplicitExtrapolation::update_structure(const OdeSystem& sys, const E
 void LinearImplicitExtrapolation::compute_jacobian(OdeSystem& sys, double t, const Eigen::VectorXd& y,
                                                    const Eigen::VectorXd& f0) {
     ++jacobians_;
-    if (!second_.empty())
-        rhs_ += second_order_fd_jacobian(sys, t, y, f0, second_, scales_, K_, C_, other_columns_, work_y_, work_f_);
-    else
+    if (!second_.empty()) {
+        if (differences_only_ || !sys.second_order_jacobian(t, y, K_, C_, other_columns_))
+            rhs_ += second_order_fd_jacobian(sys, t, y, f0, second_, scales_, K_, C_, other_columns_, work_y_, work_f_);
+    } else
         rhs_ += banded_fd_jacobian(sys, t, y, f0, band_, scales_, J_, work_y_, work_f_);
     jacobian_age_ = 0;
 }

@@ -22,6 +22,9 @@ public:
     long rhs_evaluations() const override { return rhs_; }
     long jacobian_evaluations() const override { return jacobians_; }
     long rejected_steps() const override { return rejected_; }
+    // Difference the derivative even when the system has an analytic Jacobian (the benchmark's
+    // comparison of the two).
+    void use_differenced_jacobian(bool on) { differences_only_ = on; }
 
 private:
     // Linearly implicit Euler with n substeps over H from (t, y), result in out.
@@ -37,6 +40,7 @@ private:
 
     int k_;
     double rtol_;
+    bool differences_only_ = false;
     double h_next_;
     long rhs_ = 0, jacobians_ = 0, rejected_ = 0;
     // Jacobian reuse: accepted steps since it was computed (-1: none valid for the system as it

@@ -8,6 +8,8 @@
 
 namespace opendraw {
 
+class BandMatrix;
+
 // Reordering of the state that makes the Jacobian banded: banded index b holds state index
 // order[b]; rows of df/dy depend only on columns within [b - lower, b + upper].
 struct BandStructure {
@@ -35,6 +37,13 @@ public:
     virtual double event_margin() const { return -1.0; }
     virtual BandStructure band_structure() const { return {}; }
     virtual SecondOrderStructure second_order_structure() const { return {}; }
+    // The Jacobian of a second-order system at (t, y) in second_order_structure()'s order:
+    // K = d(v')/dq, C = d(v')/dv, and a column d(v')/d(other_j) per other component. False when the
+    // system has no analytic form; implicit steppers then difference derivative().
+    virtual bool second_order_jacobian(double /*t*/, const Eigen::VectorXd& /*y*/, BandMatrix& /*K*/,
+                                       BandMatrix& /*C*/, std::vector<Eigen::VectorXd>& /*other_columns*/) {
+        return false;
+    }
     // Natural size of each state component (the error a relative tolerance is measured against).
     virtual Eigen::VectorXd state_scales(const Eigen::VectorXd& y) const { return Eigen::VectorXd::Ones(y.size()); }
 };

@@ -7,6 +7,7 @@
 #include "boundary/events.hpp"
 #include "boundary/rolls.hpp"
 #include "forces/forces.hpp"
+#include "integrate/banded.hpp"
 #include "model/perturbations.hpp"
 
 namespace opendraw {
@@ -75,16 +76,9 @@ void OpenDrawSystem::derivative(double t, const Eigen::VectorXd& y, Eigen::Vecto
     if (m.gravity) add_gravity(frame_, mass_.data(), m.gravity_x, m.gravity_y, 0, n);
     const double v2 = m.v2_at(t);
     if (m.air_friction) add_air_friction(frame_, m.air_friction_N_per_m_per_speed * v2);
-    if (m.gust_on) {
-        const AirGust& g = m.gust;
-        const double strength = envelope(g.shape, g.start_s, g.duration_s, g.ramp_s, t);
-        if (strength > 0.0) {
-            const double dir = g.direction_deg * std::numbers::pi / 180.0;
-            const double amplitude = 0.5 * g.air_density_kg_per_m3 * g.speed_m_per_s * g.speed_m_per_s *
-                                     g.drag_coefficient * m.a0 * m.width_m *
-                                     std::cos(2.0 * std::numbers::pi * g.frequency_Hz * t) * strength;
-            add_air_gust(frame_, amplitude, std::cos(dir), std::sin(dir));
-        }
+    if (const double amplitude = gust_amplitude_N(t); amplitude != 0.0) {
+        const double dir = m.gust.direction_deg * std::numbers::pi / 180.0;
+        add_air_gust(frame_, amplitude, std::cos(dir), std::sin(dir));
     }
     if (m.contact) {
         add_roll_contact(frame_, 0.0, 0.0, m.r1, m.contact_A1, m.contact_radius_factor);
@@ -104,6 +98,71 @@ void OpenDrawSystem::derivative(double t, const Eigen::VectorXd& y, Eigen::Vecto
         d[lay.vy() + i] = fy_[i + 1] * inv_mass_[i + 1];
     }
     probe_events(t, y);
+}
+
+double OpenDrawSystem::gust_amplitude_N(double t) const {
+    const Model& m = model_;
+    if (!m.gust_on) return 0.0;
+    const AirGust& g = m.gust;
+    const double strength = envelope(g.shape, g.start_s, g.duration_s, g.ramp_s, t);
+    if (strength <= 0.0) return 0.0;
+    return 0.5 * g.air_density_kg_per_m3 * g.speed_m_per_s * g.speed_m_per_s * g.drag_coefficient * m.a0 * m.width_m *
+           std::cos(2.0 * std::numbers::pi * g.frequency_Hz * t) * strength;
+}
+
+bool OpenDrawSystem::second_order_jacobian(double t, const Eigen::VectorXd& y, BandMatrix& K, BandMatrix& C,
+                                           std::vector<Eigen::VectorXd>& other_columns) {
+    const Model& m = model_;
+    const int n = n_, k = n - 2;
+    unpack(t, y);
+    compute_bond_geometry(frame_);
+    ForceJacobian& J = jacobian_;
+    J.reset(n);
+    add_kelvin_voigt_jacobian(frame_, bond_stiffness_.data(), bond_damping_.data(), m.a0, J);
+    if (m.bending || m.viscous_bending)
+        add_bending_jacobian(frame_, kappa_num_.data(), viscous_bend_.data(), m.bending, m.viscous_bending, J);
+    if (m.air_friction) add_air_friction_jacobian(frame_, m.air_friction_N_per_m_per_speed * m.v2_at(t), J);
+    if (const double amplitude = gust_amplitude_N(t); amplitude != 0.0) {
+        const double dir = m.gust.direction_deg * std::numbers::pi / 180.0;
+        add_air_gust_jacobian(frame_, amplitude, std::cos(dir), std::sin(dir), J);
+    }
+    if (m.contact) {
+        add_roll_contact_jacobian(frame_, 0.0, 0.0, m.r1, m.contact_A1, m.contact_radius_factor, J);
+        add_roll_contact_jacobian(frame_, m.L, 0.0, m.r2, m.contact_A2, m.contact_radius_factor, J);
+    }
+    // Free nodes 1..k are unknowns 2(i-1), 2(i-1)+1 (second_order_structure()); a = F / m.
+    const int dim = 2 * k, reach = ForceJacobian::kReach;
+    for (BandMatrix* B : {&K, &C})
+        if (B->size() != dim || B->lower() != 2 * reach + 1 || B->upper() != 2 * reach + 1)
+            B->resize(dim, 2 * reach + 1, 2 * reach + 1);
+    K.set_zero();
+    C.set_zero();
+    for (int i = 1; i <= k; ++i)
+        for (int j = std::max(1, i - reach); j <= std::min(k, i + reach); ++j) {
+            const double *bq = J.q(i, j), *bv = J.v(i, j);
+            for (int a = 0; a < 2; ++a)
+                for (int b = 0; b < 2; ++b) {
+                    K.at(2 * (i - 1) + a, 2 * (j - 1) + b) = bq[2 * a + b] * inv_mass_[i];
+                    C.at(2 * (i - 1) + a, 2 * (j - 1) + b) = bv[2 * a + b] * inv_mass_[i];
+                }
+        }
+    // The roll angles move the end nodes on their rolls: d(r, v)/dphi0 of node 0, d/dpsi of node n-1.
+    const double phi0 = y[kPhi0], psi = y[kPsiEnd], v1 = m.v1_at(t), v2 = m.v2_at(t);
+    const double end_q[2][2] = {{-m.r1 * std::sin(phi0), m.r1 * std::cos(phi0)}, {-m.r2 * std::sin(psi), m.r2 * std::cos(psi)}};
+    const double end_v[2][2] = {{v1 * std::cos(phi0), v1 * std::sin(phi0)}, {-v2 * std::cos(psi), -v2 * std::sin(psi)}};
+    other_columns.resize(2);
+    for (int o = 0; o < 2; ++o) {
+        const int end = o == 0 ? 0 : n - 1;
+        Eigen::VectorXd& col = other_columns[o];
+        col.setZero(dim);
+        for (int i = std::max(1, end - reach); i <= std::min(k, end + reach); ++i) {
+            const double *bq = J.q(i, end), *bv = J.v(i, end);
+            for (int a = 0; a < 2; ++a)
+                col[2 * (i - 1) + a] = (bq[2 * a] * end_q[o][0] + bq[2 * a + 1] * end_q[o][1] + bv[2 * a] * end_v[o][0] +
+                                        bv[2 * a + 1] * end_v[o][1]) * inv_mass_[i];
+        }
+    }
+    return true;
 }
 
 void OpenDrawSystem::probe_events(double t, const Eigen::VectorXd& y) {

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "forces/force_jacobian.hpp"
 #include "forces/web_frame.hpp"
 #include "integrate/ode_system.hpp"
 #include "model/model.hpp"
@@ -38,6 +39,9 @@ public:
     double event_margin() const override;
     BandStructure band_structure() const override;
     SecondOrderStructure second_order_structure() const override;
+    // Analytic, term by term (forces/*_jacobian); leaves the frame at (t, y) and the probe as it was.
+    bool second_order_jacobian(double t, const Eigen::VectorXd& y, BandMatrix& K, BandMatrix& C,
+                               std::vector<Eigen::VectorXd>& other_columns) override;
     Eigen::VectorXd state_scales(const Eigen::VectorXd& y) const override;
 
     // Recompute per-node and per-bond coefficients after the node count or material changed.
@@ -58,6 +62,8 @@ public:
 private:
     void unpack(double t, const Eigen::VectorXd& y);
     void probe_events(double t, const Eigen::VectorXd& y);
+    // P12's amplitude at t (0 when the gust is off or outside its envelope).
+    double gust_amplitude_N(double t) const;
 
     const Model& model_;
     WebState& state_;
@@ -67,6 +73,7 @@ private:
     // Work buffers of one evaluation.
     std::vector<double> x_, y_, vx_, vy_, fx_, fy_, bond_dx_, bond_dy_, bond_len_, moment_;
     WebFrame frame_;
+    ForceJacobian jacobian_;
     Probe probe_;
 };
 

@@ -97,10 +97,13 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
             result.macro_step_s = scene.numerics.macro_step_s > 0 ? scene.numerics.macro_step_s : auto_macro_step(scene);
             stepper = std::make_unique<RichardsonEuler>(scene.numerics.extrapolations, result.macro_step_s);
             break;
-        case IntegratorKind::seulex:
-            stepper = std::make_unique<LinearImplicitExtrapolation>(scene.numerics.stages, scene.numerics.rtol,
-                                                                    first_step_s);
+        case IntegratorKind::seulex: {
+            auto seulex = std::make_unique<LinearImplicitExtrapolation>(scene.numerics.stages, scene.numerics.rtol,
+                                                                        first_step_s);
+            seulex->use_differenced_jacobian(opts.differenced_jacobian);
+            stepper = std::move(seulex);
             break;
+        }
         case IntegratorKind::gbs:
             stepper = std::make_unique<GraggBulirschStoer>(GraggBulirschStoer::Options{
                 .max_columns = scene.numerics.stages, .rtol = scene.numerics.rtol, .first_step_s = first_step_s});

@@ -33,6 +33,8 @@ struct RunOptions {
     bool images = true;  // stop at movie frames and snapshots (off with --no-render: none is scheduled)
     WebState* final_state = nullptr;          // if set, receives the state at the end (benchmarks, restarts)
     const WebState* initial_state = nullptr;  // if set, the run continues from it (at its t) instead of P3
+    bool differenced_jacobian = false;        // seulex differences the derivative instead of the analytic
+                                              // Jacobian (the benchmark's and tests' comparison)
 };
 
 RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, const RunOptions& opts = {});
