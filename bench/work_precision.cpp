@@ -178,9 +178,11 @@ std::vector<Row> scenario_a(int nodes) {
     Scene scene = web->scene;
     const double dt_auto = auto_macro_step(scene);
 
-    // Reference: seulex (6 stages) at rtol 1e-10, checked against richardson_euler (3
-    // extrapolations) at a quarter of its stable step; the table's first row gives their distance.
-    LinearImplicitExtrapolation ref_stepper(6, 1e-10, 1e-6);
+    // Reference: gbs (6 lines, order up to 12) at rtol 1e-12, explicit and so independent of the
+    // implicit methods' Jacobian and linear algebra; checked against seulex (6 stages) at rtol
+    // 1e-11 and richardson_euler (3 extrapolations) at a quarter of its stable step. The table's
+    // first rows give their distances.
+    GraggBulirschStoer ref_stepper({.max_columns = 6, .rtol = 1e-12, .first_step_s = 1e-7});
     const Trajectory ref = run_own(ref_stepper, *web->frozen, y0, t_out);
     auto errors = [&](const std::vector<Eigen::VectorXd>& states, Row& row) {
         row.err_eps = 0;
@@ -197,7 +199,14 @@ std::vector<Row> scenario_a(int nodes) {
     {
         RichardsonEuler check(3, 0.25 * dt_auto);
         const Trajectory tr = run_own(check, *web->frozen, y0, t_out);
-        Row row{"reference check: richardson_euler m=3", 0.25 * dt_auto, tr.wall_s, tr.rhs, 0, tr.steps, 0, 0, 0, "vs seulex 1e-10"};
+        Row row{"reference check: richardson_euler m=3", 0.25 * dt_auto, tr.wall_s, tr.rhs, 0, tr.steps, 0, 0, 0, "vs gbs 1e-12"};
+        errors(tr.states, row);
+        rows.push_back(row);
+    }
+    {
+        LinearImplicitExtrapolation check(6, 1e-11, 1e-6);
+        const Trajectory tr = run_own(check, *web->frozen, y0, t_out);
+        Row row{"reference check: seulex k=6", 1e-11, tr.wall_s, tr.rhs, tr.jac, tr.steps, 0, 0, 0, "vs gbs 1e-12"};
         errors(tr.states, row);
         rows.push_back(row);
     }
@@ -208,13 +217,17 @@ std::vector<Row> scenario_a(int nodes) {
         errors(tr.states, row);
         rows.push_back(row);
     }
-    for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
-        LinearImplicitExtrapolation se(4, rtol, 1e-6);
-        const Trajectory tr = run_own(se, *web->frozen, y0, t_out);
-        Row row{"seulex k=4", rtol, tr.wall_s, tr.rhs, tr.jac, tr.steps, 0, 0, 0, ""};
-        errors(tr.states, row);
-        rows.push_back(row);
-    }
+    // seulex with the web's analytic Jacobian (what every run uses), and with the banded
+    // differences it replaces (24 derivative calls per Jacobian).
+    for (bool differenced : {false, true})
+        for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
+            LinearImplicitExtrapolation se(4, rtol, 1e-6);
+            se.use_differenced_jacobian(differenced);
+            const Trajectory tr = run_own(se, *web->frozen, y0, t_out);
+            Row row{differenced ? "seulex k=4, differenced J" : "seulex k=4", rtol, tr.wall_s, tr.rhs, tr.jac, tr.steps, 0, 0, 0, ""};
+            errors(tr.states, row);
+            rows.push_back(row);
+        }
     for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
         GraggBulirschStoer gbs({.max_columns = 4, .rtol = rtol, .first_step_s = 1e-6});
         const Trajectory tr = run_own(gbs, *web->frozen, y0, t_out);
@@ -261,9 +274,10 @@ struct FullRun {
     RunResult result;
 };
 
-FullRun full_run(Scene scene, const WebState* start = nullptr) {
+FullRun full_run(Scene scene, const WebState* start = nullptr, bool differenced_jacobian = false) {
     FullRun fr;
     RunOptions opts;
+    opts.differenced_jacobian = differenced_jacobian;
     opts.final_state = &fr.final_state;
     opts.initial_state = start;
     fr.result = simulate(scene, {&fr.rec}, opts);
@@ -319,6 +333,10 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
     for (double rtol : rtols) {
         s.numerics.rtol = rtol;
         rows.push_back(compare("seulex k=4", rtol, full_run(s, &start), ref));
+    }
+    for (double rtol : rtols) {
+        s.numerics.rtol = rtol;
+        rows.push_back(compare("seulex k=4, differenced J", rtol, full_run(s, &start, true), ref));
     }
     for (const auto& [kind, name] : {std::pair{IntegratorKind::gbs, "gbs k<=4"}, std::pair{IntegratorKind::rkc, "rkc"}}) {
         Scene e = scene;

@@ -36,16 +36,19 @@ void BandMatrix::multiply_add(double alpha, const double* x, double* y) const {
 bool BandMatrix::factor() {
     // Row i keeps A(i, j) at a_[i * w + j - i + ml]: moving one row down and one column right
     // is the same offset, so the elimination runs on contiguous slices.
+    inv_pivot_.resize(n_);
     for (int k = 0; k < n_; ++k) {
         double* rk = &a_[static_cast<std::size_t>(k) * w_ + ml_];  // rk[d] = A(k, k + d)
         const double pivot = rk[0];
         double row = 0.0;
         for (int d = -std::min(k, ml_); d <= std::min(n_ - 1 - k, mu_); ++d) row = std::max(row, std::abs(rk[d]));
         if (!(std::abs(pivot) > 1e-12 * row)) return false;
+        const double inv = 1.0 / pivot;
+        inv_pivot_[k] = inv;  // solve() multiplies: a division is on its recurrence's critical path
         const int last_row = std::min(n_ - 1, k + ml_), span = std::min(n_ - 1 - k, mu_);
         for (int i = k + 1; i <= last_row; ++i) {
             double* ri = &a_[static_cast<std::size_t>(i) * w_ + ml_ + (k - i)];  // ri[d] = A(i, k + d)
-            const double l = ri[0] / pivot;
+            const double l = ri[0] * inv;
             ri[0] = l;
             if (l == 0.0) continue;
             for (int d = 1; d <= span; ++d) ri[d] -= l * rk[d];
@@ -54,7 +57,43 @@ bool BandMatrix::factor() {
     return true;
 }
 
+namespace {
+
+// The two sweeps of solve() for a band known at compile time (the web's 5 and 11): interior rows
+// unrolled, the first and last rows of each sweep with their shorter reach.
+template <int ML, int MU>
+void solve_band(const double* a, const double* inv_pivot, int n, double* b) {
+    constexpr int w = ML + MU + 1;
+    for (int i = 0; i < n; ++i) {
+        const double* ri = a + static_cast<std::size_t>(i) * w + ML;
+        double s = b[i];
+        if (i >= ML) {
+            for (int d = -ML; d < 0; ++d) s -= ri[d] * b[i + d];
+        } else {
+            for (int d = -i; d < 0; ++d) s -= ri[d] * b[i + d];
+        }
+        b[i] = s;
+    }
+    for (int i = n - 1; i >= 0; --i) {
+        const double* ri = a + static_cast<std::size_t>(i) * w + ML;
+        double s = b[i];
+        if (i + MU < n) {
+            for (int d = MU; d >= 1; --d) s -= ri[d] * b[i + d];
+        } else {
+            for (int d = n - 1 - i; d >= 1; --d) s -= ri[d] * b[i + d];
+        }
+        b[i] = s * inv_pivot[i];
+    }
+}
+
+}  // namespace
+
 void BandMatrix::solve(double* b) const {
+    // Both sweeps are recurrences. Each row sums its terms from the farthest to the nearest
+    // unknown, so that only the last multiply-add waits for the unknown just computed, and the
+    // back sweep multiplies by the stored inverse pivot instead of dividing.
+    if (ml_ == 5 && mu_ == 5) return solve_band<5, 5>(a_.data(), inv_pivot_.data(), n_, b);
+    if (ml_ == 11 && mu_ == 11) return solve_band<11, 11>(a_.data(), inv_pivot_.data(), n_, b);
     for (int i = 0; i < n_; ++i) {
         const double* ri = &a_[static_cast<std::size_t>(i) * w_ + ml_];
         double s = b[i];
@@ -64,9 +103,8 @@ void BandMatrix::solve(double* b) const {
     for (int i = n_ - 1; i >= 0; --i) {
         const double* ri = &a_[static_cast<std::size_t>(i) * w_ + ml_];
         double s = b[i];
-        const int span = std::min(n_ - 1 - i, mu_);
-        for (int d = 1; d <= span; ++d) s -= ri[d] * b[i + d];
-        b[i] = s / ri[0];
+        for (int d = std::min(n_ - 1 - i, mu_); d >= 1; --d) s -= ri[d] * b[i + d];
+        b[i] = s * inv_pivot_[i];
     }
 }
 

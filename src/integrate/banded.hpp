@@ -32,6 +32,7 @@ public:
 private:
     int n_ = 0, ml_ = 0, mu_ = 0, w_ = 1;
     std::vector<double> a_;
+    std::vector<double> inv_pivot_;  // of the last factor()
 };
 
 // Forward-difference Jacobian of sys at (t, y) in the banded order of `band`, with
