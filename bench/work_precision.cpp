@@ -204,9 +204,9 @@ std::vector<Row> scenario_a(int nodes) {
         rows.push_back(row);
     }
     {
-        LinearImplicitExtrapolation check(6, 1e-11, 1e-6);
+        LinearImplicitExtrapolation check({.max_lines = 12, .rtol = 1e-11, .first_step_s = 1e-6});
         const Trajectory tr = run_own(check, *web->frozen, y0, t_out);
-        Row row{"reference check: seulex k=6", 1e-11, tr.wall_s, tr.rhs, tr.jac, tr.steps, 0, 0, 0, "vs gbs 1e-12"};
+        Row row{"reference check: seulex k<=12", 1e-11, tr.wall_s, tr.rhs, tr.jac, tr.steps, 0, 0, 0, "vs gbs 1e-12"};
         errors(tr.states, row);
         rows.push_back(row);
     }
@@ -217,14 +217,16 @@ std::vector<Row> scenario_a(int nodes) {
         errors(tr.states, row);
         rows.push_back(row);
     }
-    // seulex with the web's analytic Jacobian (what every run uses), and with the banded
-    // differences it replaces (24 derivative calls per Jacobian).
-    for (bool differenced : {false, true})
+    // seulex as every run uses it (order control up to 10 lines, the web's analytic Jacobian),
+    // and as it was before both: fixed order 4 with the banded differences of the derivative
+    // (24 calls per Jacobian).
+    for (bool before : {false, true})
         for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
-            LinearImplicitExtrapolation se(4, rtol, 1e-6);
-            se.use_differenced_jacobian(differenced);
+            LinearImplicitExtrapolation se(before ? LinearImplicitExtrapolation::Options{.max_lines = 4, .rtol = rtol, .first_step_s = 1e-6, .fixed_order = true}
+                                                  : LinearImplicitExtrapolation::Options{.max_lines = 10, .rtol = rtol, .first_step_s = 1e-6});
+            se.use_differenced_jacobian(before);
             const Trajectory tr = run_own(se, *web->frozen, y0, t_out);
-            Row row{differenced ? "seulex k=4, differenced J" : "seulex k=4", rtol, tr.wall_s, tr.rhs, tr.jac, tr.steps, 0, 0, 0, ""};
+            Row row{before ? "seulex k=4 fixed, differenced J" : "seulex k<=10", rtol, tr.wall_s, tr.rhs, tr.jac, tr.steps, 0, 0, 0, ""};
             errors(tr.states, row);
             rows.push_back(row);
         }
@@ -317,12 +319,18 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
         opts.final_state = &start;
         simulate(settle, {}, opts);
     }
+    // Reference: gbs with 6 lines (order up to 12) at ref_rtol, explicit and with its events
+    // refined to its own accuracy; checked by seulex with 12 lines at 10 ref_rtol.
     Scene s = scene;
-    s.numerics.integrator = IntegratorKind::seulex;
+    s.numerics.integrator = IntegratorKind::gbs;
     s.numerics.rtol = ref_rtol;
     s.numerics.stages = 6;
     const FullRun ref = full_run(s, &start);
-    s.numerics.stages = 4;
+    s.numerics.integrator = IntegratorKind::seulex;
+    s.numerics.stages = 12;
+    s.numerics.rtol = 10 * ref_rtol;
+    rows.push_back(compare("reference check: seulex k<=12", s.numerics.rtol, full_run(s, &start), ref));
+    s.numerics.stages = 0;
     for (double factor : re_step_factors) {
         Scene r = scene;
         r.numerics.integrator = IntegratorKind::richardson_euler;
@@ -332,11 +340,11 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
     }
     for (double rtol : rtols) {
         s.numerics.rtol = rtol;
-        rows.push_back(compare("seulex k=4", rtol, full_run(s, &start), ref));
+        rows.push_back(compare("seulex k<=10", rtol, full_run(s, &start), ref));
     }
     for (double rtol : rtols) {
         s.numerics.rtol = rtol;
-        rows.push_back(compare("seulex k=4, differenced J", rtol, full_run(s, &start, true), ref));
+        rows.push_back(compare("seulex k<=10, differenced J", rtol, full_run(s, &start, true), ref));
     }
     for (const auto& [kind, name] : {std::pair{IntegratorKind::gbs, "gbs k<=4"}, std::pair{IntegratorKind::rkc, "rkc"}}) {
         Scene e = scene;
@@ -416,7 +424,7 @@ std::vector<Row> scenario_c() {
     }
     for (double rtol : {1e-5, 1e-6, 1e-7}) add("gbs k<=4", rtol, full_run(adaptive(IntegratorKind::gbs, 4, rtol)));
     for (double rtol : {1e-6, 1e-8}) add("rkc", rtol, full_run(adaptive(IntegratorKind::rkc, 4, rtol)));
-    add("seulex k=4", 1e-6, full_run(adaptive(IntegratorKind::seulex, 4, 1e-6)));
+    for (double rtol : {1e-5, 1e-6}) add("seulex k<=10", rtol, full_run(adaptive(IntegratorKind::seulex, 10, rtol)));
     return rows;
 }
 
@@ -446,9 +454,9 @@ int main(int argc, char** argv) {
             // (at N = 160 the last row alone takes minutes).
             const std::vector<double> factors = n == 40 ? std::vector<double>{1.0, 0.25, 1.0 / 16, 1.0 / 64}
                                                         : std::vector<double>{1.0, 0.5, 0.25, 1.0 / 16};
-            const auto rows = scenario_events(s, 0.2, {1e-5, 1e-6, 1e-7, 1e-8}, 1e-10, factors, {1e-6, 1e-7, 1e-8, 1e-9, 1e-10});
+            const auto rows = scenario_events(s, 0.2, {1e-5, 1e-6, 1e-7, 1e-8}, 1e-11, factors, {1e-6, 1e-7, 1e-8, 1e-9, 1e-10});
             print_table("(b) steady state with events, 0.2-0.3 s, N = " + std::to_string(n) +
-                            " (reference: seulex 6 stages, rtol 1e-10)", rows);
+                            " (reference: gbs 6 lines, rtol 1e-11)", rows);
             plot("work_precision_b_N" + std::to_string(n) + ".png", "(b) steady state with events, 0.1 s, N = " + std::to_string(n), rows);
         }
     }
@@ -458,9 +466,9 @@ int main(int argc, char** argv) {
         s.numerics.nodes = 160;
         s.time.end_s = 0.3;
         s.time.sample_interval_s = 1e-4;
-        const auto rows = scenario_events(s, 0.2, {1e-6}, 1e-10, {1.0 / 48, 1.0 / 160}, {});
+        const auto rows = scenario_events(s, 0.2, {1e-6}, 1e-11, {1.0 / 48, 1.0 / 160}, {});
         print_table("(b) steady state with events, 0.2-0.3 s, N = 160, richardson_euler at fine steps"
-                    " (reference: seulex 6 stages, rtol 1e-10)", rows);
+                    " (reference: gbs 6 lines, rtol 1e-11)", rows);
     }
     if (which.find('c') != std::string::npos) {
         const auto rows = scenario_c();

@@ -17,7 +17,7 @@ using namespace opendraw::testing;
 TEST(Seulex, TakesAccuracySizedStepsOnAStiffProblemAndMeetsItsTolerance) {
     for (double rtol : {1e-4, 1e-6, 1e-8}) {
         ProtheroRobinson sys(1e6);
-        LinearImplicitExtrapolation stepper(4, rtol, 1e-3);
+        LinearImplicitExtrapolation stepper({.rtol = rtol, .first_step_s = 1e-3});
         Eigen::VectorXd y(1), f;
         y[0] = 1.0;
         double t = 0.0;
@@ -60,7 +60,7 @@ struct ReuseRun {
 
 ReuseRun run_to(OdeSystem& sys, double rtol, double t_end, Eigen::VectorXd y,
                 const std::function<Eigen::VectorXd(double)>& exact) {
-    LinearImplicitExtrapolation stepper(4, rtol, 1e-3);
+    LinearImplicitExtrapolation stepper({.rtol = rtol, .first_step_s = 1e-3});
     ReuseRun r;
     Eigen::VectorXd f;
     double t = 0.0;

@@ -5,23 +5,39 @@
 
 namespace opendraw {
 
+void hermite_state(double s, double H, const Eigen::VectorXd& y0, const Eigen::VectorXd& f0, const Eigen::VectorXd& y1,
+                   const Eigen::VectorXd& f1, Eigen::VectorXd& out) {
+    const double s2 = s * s, s3 = s2 * s;
+    out = (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * H * f0 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * H * f1;
+}
+
+double event_in_step(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0, const Eigen::VectorXd& f0,
+                     const Eigen::VectorXd& y1, const Eigen::VectorXd& f1, Eigen::VectorXd& y_inside,
+                     Eigen::VectorXd& work, long& rhs) {
+    if (sys.event_pending()) return 1.0;
+    const double s = sys.event_inside_step(H, y0, y1);
+    if (!(s > 0.0 && s < 1.0)) return 0.0;
+    hermite_state(s, H, y0, f0, y1, f1, y_inside);
+    sys.derivative(t + s * H, y_inside, work);
+    ++rhs;
+    return sys.event_pending() ? s : 0.0;
+}
+
 double locate_event_on_hermite(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0,
                                const Eigen::VectorXd& f0, const Eigen::VectorXd& y1, const Eigen::VectorXd& f1,
-                               Eigen::VectorXd& y_at, Eigen::VectorXd& work, long& rhs, double* margin_slope) {
-    auto hermite = [&](double s) {
-        const double s2 = s * s, s3 = s2 * s;
-        y_at = (2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * H * f0 + (-2 * s3 + 3 * s2) * y1 + (s3 - s2) * H * f1;
-    };
+                               Eigen::VectorXd& y_at, Eigen::VectorXd& work, long& rhs, double* margin_slope,
+                               double s_end) {
+    auto hermite = [&](double s) { hermite_state(s, H, y0, f0, y1, f1, y_at); };
     auto margin = [&](double s) {
         hermite(s);
         sys.derivative(t + s * H, y_at, work);
         ++rhs;
         return sys.event_margin();
     };
-    // Illinois (regula falsi halving the stale end's value) on the event margin over s in [0, 1].
-    double a = 0.0, b = 1.0;
-    double ga = margin(0.0), gb = margin(1.0);
-    if (!(ga < 0.0) || !(gb > 0.0)) return 1.0;
+    // Illinois (regula falsi halving the stale end's value) on the event margin over s in [0, s_end].
+    double a = 0.0, b = s_end;
+    double ga = margin(0.0), gb = margin(s_end);
+    if (!(ga < 0.0) || !(gb > 0.0)) return s_end;
     int side = 0;
     for (int it = 0; it < 60 && (b - a) * H > 1e-12; ++it) {
         const double s = (a * gb - b * ga) / (gb - ga);
@@ -42,12 +58,13 @@ double locate_event_on_hermite(OdeSystem& sys, double t, double H, const Eigen::
 }
 
 double refine_event_by_steps(double H, double s_guess, double slope,
-                             const std::function<double(double)>& margin_after_step, const std::function<void()>& keep) {
+                             const std::function<double(double)>& margin_after_step, const std::function<void()>& keep,
+                             double s_end) {
     // Crossing times are resolved to 1e-13 s, about 2e-8 of a step at N = 40.
     const double s_tol = 1e-13 / H;
-    double a = 0.0, b = 1.0;  // the margin is < 0 at a and > 0 at b (the accepted step's end)
+    double a = 0.0, b = s_end;  // the margin is < 0 at a and > 0 at b
     bool kept = false;
-    double s = std::clamp(s_guess, s_tol, 1.0), s_prev = 0.0, g_prev = 0.0;
+    double s = std::clamp(s_guess, s_tol, s_end), s_prev = 0.0, g_prev = 0.0;
     for (int it = 0; it < 8; ++it) {
         const double g = margin_after_step(s);
         if (g > 0.0) {
@@ -69,7 +86,7 @@ double refine_event_by_steps(double H, double s_guess, double slope,
         }
         s_prev = s, g_prev = g, s = s_new;
     }
-    return kept ? b : 1.0;
+    return kept ? b : s_end;
 }
 
 }  // namespace opendraw

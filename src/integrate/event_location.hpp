@@ -10,21 +10,35 @@
 
 namespace opendraw {
 
-// Over the step from (t, y0, f0) to (t + H, y1, f1): the fraction s in (0, 1] of the first state
-// past the crossing, which is left in y_at (the event applies there). 1 when the margin is not
-// bracketed (the step end as it is). `work` holds derivatives; `rhs` counts the evaluations.
+// The step's cubic Hermite interpolant at fraction s: out = y(t + s H).
+void hermite_state(double s, double H, const Eigen::VectorXd& y0, const Eigen::VectorXd& f0, const Eigen::VectorXd& y1,
+                   const Eigen::VectorXd& f1, Eigen::VectorXd& out);
+
+// Whether an event holds in the accepted step from (t, y0, f0) to (t + H, y1, f1), whose end
+// the system has just evaluated: 1 at the end; s in (0, 1) at a point inside the step that the
+// system reports (OdeSystem::event_inside_step, confirmed by one derivative call at the
+// interpolant's state, left in y_inside); 0 for none.
+double event_in_step(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0, const Eigen::VectorXd& f0,
+                     const Eigen::VectorXd& y1, const Eigen::VectorXd& f1, Eigen::VectorXd& y_inside,
+                     Eigen::VectorXd& work, long& rhs);
+
+// Over the step from (t, y0, f0) to (t + H, y1, f1): the fraction s in (0, s_end] of the first
+// state past the crossing, which is left in y_at (the event applies there); the margin holds at
+// s_end (the step's end, or a point inside it found by OdeSystem::event_inside_step). s_end when
+// the margin is not bracketed. `work` holds derivatives; `rhs` counts the evaluations.
 double locate_event_on_hermite(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0,
                                const Eigen::VectorXd& f0, const Eigen::VectorXd& y1, const Eigen::VectorXd& f1,
                                Eigen::VectorXd& y_at, Eigen::VectorXd& work, long& rhs,
-                               double* margin_slope = nullptr);
+                               double* margin_slope = nullptr, double s_end = 1.0);
 
 // The interpolant's crossing s_guess is only as accurate as the interpolant (O(H^4)), which would
 // cap the global error's order through events. Secant iterations on s -> the margin after an
 // accurate step of s H from the step's start (`margin_after_step`) move it to the method's own
 // crossing; `keep` stores the state just stepped to, called for the nearest state past the
 // crossing. Starts from the interpolant's slope of the margin (per unit s) and returns the final s,
-// or 1 when no state past the crossing closer than the step end was found (nothing kept then).
+// or s_end when no state past the crossing closer than s_end was found (nothing kept then).
 double refine_event_by_steps(double H, double s_guess, double slope,
-                             const std::function<double(double)>& margin_after_step, const std::function<void()>& keep);
+                             const std::function<double(double)>& margin_after_step, const std::function<void()>& keep,
+                             double s_end = 1.0);
 
 }  // namespace opendraw

@@ -139,7 +139,7 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
         scales_ = sys.state_scales(y);
         // Lines above k and the event interpolant are first needed in later steps: size them now.
         for (Eigen::VectorXd& T : T_) T.resize(y.size());
-        for (Eigen::VectorXd* v : {&z_prev_, &z_, &f_, &f1_, &interp_, &event_y_}) v->resize(y.size());
+        for (Eigen::VectorXd* v : {&z_prev_, &z_, &f_, &f1_, &interp_, &event_y_, &inside_}) v->resize(y.size());
     }
     rho_ = spectral_radius_.update(sys, t, y, f0, scales_, new_layout ? kPowerRestartIterations : 1, rhs_);
     double H = std::min({h_next_, dt_max, stable_step(k_)});
@@ -227,11 +227,11 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
             first_ = false;
             sys.derivative(t + H, T_[0], f1_);
             ++rhs_;
-            if (sys.event_pending()) {
+            if (const double s_end = event_in_step(sys, t, H, y, f0, T_[0], f1_, inside_, f_, rhs_); s_end > 0.0) {
                 // Located on the interpolant, then refined with steps of line kc itself (T_{kc,kc}).
                 double slope = 0.0;
-                const double s_h = locate_event_on_hermite(sys, t, H, y, f0, T_[0], f1_, interp_, f_, rhs_, &slope);
-                interp_ = T_[0];  // the accepted end, should no refined state be kept
+                const double s_h = locate_event_on_hermite(sys, t, H, y, f0, T_[0], f1_, interp_, f_, rhs_, &slope, s_end);
+                interp_ = s_end < 1.0 ? inside_ : T_[0];  // where the event holds, should no refined state be kept
                 event_y_ = y;
                 auto margin_after_step = [&](double s) {
                     for (int j = 1; j <= kc; ++j) line(sys, t, event_y_, f0, s * H, j);
@@ -239,7 +239,7 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
                     ++rhs_;
                     return sys.event_margin();
                 };
-                const double s = refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = T_[0]; });
+                const double s = refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = T_[0]; }, s_end);
                 y = interp_;
                 return {s * H, true};
             }

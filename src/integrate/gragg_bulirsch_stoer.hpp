@@ -62,7 +62,7 @@ private:
     std::vector<double> hh_, w_;
     std::vector<double> stability_;  // real_stability_limit of each line, 1-based
     std::vector<Eigen::VectorXd> T_;
-    Eigen::VectorXd scales_, z_prev_, z_, f_, f1_, interp_, event_y_;
+    Eigen::VectorXd scales_, z_prev_, z_, f_, f1_, interp_, event_y_, inside_;
     SpectralRadius spectral_radius_;
 };
 

@@ -8,8 +8,40 @@
 
 namespace opendraw {
 
-LinearImplicitExtrapolation::LinearImplicitExtrapolation(int stages, double rtol, double first_step_s)
-    : k_(stages), rtol_(rtol), h_next_(first_step_s), T_(stages) {}
+namespace {
+
+// Step-size factors: h_j = H * kSafe2 * (kSafe1 / err_j)^(1/j), within [0.2, 4] H (SEULEX's bounds).
+constexpr double kSafe1 = 0.8, kSafe2 = 0.93, kFacMin = 0.2, kFacMax = 4.0;
+// Order control on the work per unit step W_j = A_j / h_j, as in ODEX and SEULEX (HNW II.9, IV.9).
+constexpr double kLowerIf = 0.8, kRaiseIf = 0.9;
+// Cost of one line's banded factorization and of one substep's solve (with the K product), in
+// derivative calls: measured on the web at N = 40 and N = 160 (1.3-1.6 and 1.0-1.4), rounded.
+constexpr double kFactorCost = 1.5, kSolveCost = 1.2;
+// A Jacobian, in derivative calls (the web's analytic one is about 5; the differenced one 24):
+// a fixed cost per step, which favours the higher lines a little.
+constexpr double kJacobianCost = 5.0;
+
+}  // namespace
+
+LinearImplicitExtrapolation::LinearImplicitExtrapolation(const Options& options)
+    : opt_(options),
+      h_next_(options.first_step_s),
+      work_(options.max_lines + 1),
+      hh_(options.max_lines + 1),
+      w_(options.max_lines + 1),
+      err_(options.max_lines + 1),
+      fresh_error_(options.max_lines + 1, 0.0),
+      T_(options.max_lines) {
+    if (opt_.max_lines < 2) throw std::invalid_argument("seulex: the error estimate needs at least two lines");
+    opt_.fixed_order = opt_.fixed_order || opt_.max_lines == 2;  // two lines leave no order to choose
+    // Line j: n_j = j substeps, j - 1 derivative calls (f0 is shared), one factorization and j
+    // solves; every step adds the Jacobian, df/dt and the end point's f1.
+    work_[0] = kJacobianCost + 2.0;
+    for (int j = 1; j <= opt_.max_lines; ++j) work_[j] = work_[j - 1] + (j - 1) + kFactorCost + j * kSolveCost;
+    k_top_ = opt_.fixed_order ? opt_.max_lines : std::max(2, opt_.max_lines - 1);
+    // First line from the tolerance, about 0.6 digits per line as ODEX (orders here are half ODEX's).
+    k_ = opt_.fixed_order ? opt_.max_lines : std::clamp(static_cast<int>(-std::log10(opt_.rtol) * 0.6 + 1.5), 2, k_top_);
+}
 
 void LinearImplicitExtrapolation::solve_step(double h, Eigen::VectorXd& r) {
     if (second_.empty()) {
@@ -35,17 +67,23 @@ void LinearImplicitExtrapolation::solve_step(double h, Eigen::VectorXd& r) {
     }
 }
 
-bool LinearImplicitExtrapolation::sequence(OdeSystem& sys, double t, const Eigen::VectorXd& y,
-                                           const Eigen::VectorXd& f0, double H, int n, Eigen::VectorXd& out) {
+bool LinearImplicitExtrapolation::line(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0,
+                                       double H, int j) {
+    const int n = j;
     const double h = H / n;
     if (second_.empty()) M_.assign_identity_minus(h, J_);
     else M_.assign_identity_minus(h, C_, h * h, K_);
     if (!M_.factor()) return false;
-    out = y;
+    // The tableau holds increments y_n - y: the extrapolation's weights grow fast with the line
+    // (the harmonic sequence's), and on absolute positions (metres from roll 1's centre) their
+    // rounding put a floor of ~1e-9 a0 under 10 lines; increments are ~H v, 300x smaller.
+    Eigen::VectorXd& out = T_[j - 1];
+    out.setZero(y.size());
     for (int m = 0; m < n; ++m) {
         const Eigen::VectorXd* f = &f0;
         if (m > 0) {
-            sys.derivative(t + m * h, out, f_);
+            work_y_ = y + out;
+            sys.derivative(t + m * h, work_y_, f_);
             ++rhs_;
             f = &f_;
         }
@@ -56,7 +94,37 @@ bool LinearImplicitExtrapolation::sequence(OdeSystem& sys, double t, const Eigen
         solve_step(h, delta_);
         out += delta_;
     }
-    return out.allFinite();
+    if (!out.allFinite()) return false;
+    // Aitken-Neville for an error expansion in powers of h (HNW IV.9):
+    // T_{j,m+1} = T_{j,m} + (T_{j,m} - T_{j-1,m}) / (n_j / n_{j-m} - 1).
+    // Before, T_[i] holds T_{j-1,j-1-i}; after, T_[i] holds T_{j,j-i}.
+    for (int i = j - 2; i >= 0; --i) T_[i] = T_[i + 1] + (T_[i + 1] - T_[i]) / (static_cast<double>(n) / (i + 1) - 1.0);
+    return true;
+}
+
+double LinearImplicitExtrapolation::fresh_part(int j, double H) const {
+    // Line j's own fit, or the nearest line's below it that was fitted.
+    for (int i = j; i >= 2; --i)
+        if (fresh_error_[i] > 0.0) return fresh_error_[i] * std::pow(H, i);
+    return 0.0;
+}
+
+double LinearImplicitExtrapolation::estimate(int j, double H) {
+    // Root-mean-square of the scaled error, as in Hairer's and SUNDIALS' codes: a transient at one
+    // node after a release is measured against the whole web, not alone.
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < T_[0].size(); ++i) {
+        const double e = (T_[0][i] - T_[1][i]) / (opt_.rtol * scales_[i]);
+        sum += e * e;
+    }
+    const double err = std::sqrt(sum / static_cast<double>(T_[0].size()));
+    // T_{j,j-1} has order j - 1, so the estimate of its local error scales as H^j.
+    const double expo = 1.0 / j;
+    const double shrink = std::clamp(std::pow(err / kSafe1, expo) / kSafe2, 1.0 / kFacMax, 1.0 / kFacMin);
+    hh_[j] = H / shrink;
+    w_[j] = work_[j] / hh_[j];
+    err_[j] = err;
+    return err;
 }
 
 namespace {
@@ -72,6 +140,9 @@ constexpr double kRenewAt = 0.8;
 constexpr double kForget = 0.9;
 // A rejected step is put down to its Jacobian's age when b age makes this share of its error.
 constexpr double kStaleShare = 0.25;
+// The fresh part of the model varies along the solution (and with the line the step ends on):
+// only an error beyond this multiple of it is put down to the Jacobian's age.
+constexpr double kFreshSpread = 2.0;
 // A bound on the age in accepted steps, as CVODE's 51 steps between Jacobians.
 constexpr int kMaxJacobianAge = 50;
 
@@ -112,16 +183,15 @@ void LinearImplicitExtrapolation::compute_jacobian(OdeSystem& sys, double t, con
     jacobian_age_ = 0;
 }
 
-double LinearImplicitExtrapolation::scaled_norm(const Eigen::VectorXd& v) const {
-    return std::sqrt((v.array() / (rtol_ * scales_.array())).square().mean());
-}
-
 Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eigen::VectorXd& y,
                                                   const Eigen::VectorXd& f0, double dt_max) {
     scales_ = sys.state_scales(y);
     double H = std::min(h_next_, dt_max);
     bool fresh = update_structure(sys, y) || jacobian_age_ < 0 || jacobian_age_ >= kMaxJacobianAge;
-    if (!fresh && fresh_error_ * std::pow(H, k_) + stale_error_ * jacobian_age_ > kRenewAt) {
+    // The step control aims line k's error at kSafe1 kSafe2^k; the model's fit, made at another
+    // step and perhaps another line, is held to that.
+    const double fresh_expected = std::min(fresh_part(k_, H), kSafe1 * std::pow(kSafe2, k_));
+    if (!fresh && fresh_expected + stale_error_ * jacobian_age_ > kRenewAt) {
         fresh = true;
         stale_error_ *= kForget;
     }
@@ -134,45 +204,124 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
     ++rhs_;
     f_t_ = (f_t_ - f0) / dt_probe;
 
+    bool rejected = false;
     for (;;) {
-        bool ok = true;
-        for (int j = 0; j < k_ && ok; ++j) ok = sequence(sys, t, y, f0, H, j + 1, T_[j]);
+        const bool limited = H >= dt_max;
+        // The first step and a step cut short by dt_max were not sized for line k: any converged line will do.
+        const bool any_line = first_ || limited;
+        const int last = opt_.fixed_order ? opt_.max_lines : std::min(k_ + 1, opt_.max_lines);
+        int accepted = 0, reached = 0;
+        bool failed = false;
         double err = 1e300;
-        if (ok) {
-            // Aitken-Neville for an error expansion in powers of h: T_{j,l+1} = T_{j,l} + (T_{j,l} - T_{j-1,l}) / (n_j / n_{j-l} - 1)
-            for (int l = 1; l < k_; ++l)
-                for (int j = k_ - 1; j >= l; --j)
-                    T_[j] += (T_[j] - T_[j - 1]) / (static_cast<double>(j + 1) / (j + 1 - l) - 1.0);
-            // T_[k-1] is now T_{k,k}; T_[k-2] holds T_{k-1,k-1}, the lower-order companion.
-            // Root-mean-square of the scaled error, as in Hairer's and SUNDIALS' codes: a transient
-            // at one node after a release is measured against the whole web, not alone.
-            err = scaled_norm(T_[k_ - 1] - T_[k_ - 2]);
+        for (int j = 1; j <= last; ++j) {
+            if (!line(sys, t, y, f0, H, j)) {
+                failed = true;
+                break;
+            }
+            if (j == 1) continue;
+            err = estimate(j, H);
+            reached = j;
+            if (opt_.fixed_order) {
+                if (j == last && err <= 1.0) accepted = j;
+                continue;
+            }
+            if (err <= 1.0 && (any_line || j >= k_ - 1)) {
+                accepted = j;
+                break;
+            }
+            // Convergence monitor (HNW II.9, in powers of h): stop when even line k + 1 cannot be
+            // expected to converge, the error shrinking about like n_1 / n_{j+1} per line.
+            if (j == k_ - 1 && err > static_cast<double>((k_ + 1) * k_)) break;
+            if (j == k_ && err > static_cast<double>(k_ + 1)) break;
         }
-        // Fit of the error model, on rejected attempts too.
-        if (jacobian_age_ == 0) fresh_error_ = err / std::pow(H, k_);
-        else stale_error_ = std::min(1.0, std::max(0.0, err - fresh_error_ * std::pow(H, k_)) / jacobian_age_);
-        if (ok && err <= 1.0) {
+        // Fit of the Jacobian's error model, on rejected attempts too.
+        if (!failed && reached > 0) {
+            if (jacobian_age_ == 0) {
+                for (int j = 2; j <= reached; ++j) fresh_error_[j] = err_[j] / std::pow(H, j);
+            } else if (fresh_error_[reached] > 0.0) {
+                stale_error_ = std::min(1.0, std::max(0.0, err - kFreshSpread * fresh_part(reached, H)) / jacobian_age_);
+            }
+        }
+        if (accepted > 0) {
             ++jacobian_age_;
-            const double grow = err > 0 ? 0.9 * std::pow(err, -1.0 / k_) : 4.0;
-            const bool limited = H >= dt_max;
-            h_next_ = limited ? std::max(h_next_, H * std::min(4.0, std::max(0.2, grow))) : H * std::min(4.0, std::max(0.2, grow));
-            sys.derivative(t + H, T_[k_ - 1], f1_);
+            const int kc = accepted;
+            int k_new = k_;
+            double h_new = hh_[kc];
+            if (!opt_.fixed_order) {
+                // Order selection (HNW II.9, as gbs): lower the line if that costs less per unit
+                // step, raise it if the gain in step size outweighs the work of one more line.
+                if (kc == 2) {
+                    k_new = !rejected && k_top_ >= 3 ? 3 : 2;
+                } else if (kc <= k_) {
+                    k_new = kc;
+                    if (w_[kc - 1] < kLowerIf * w_[kc]) k_new = kc - 1;
+                    if (w_[kc] < kRaiseIf * w_[kc - 1] && kc + 1 <= k_top_) k_new = kc + 1;
+                } else {
+                    k_new = kc - 1;
+                    if (kc > 3 && w_[kc - 2] < kLowerIf * w_[kc - 1]) k_new = kc - 2;
+                    if (w_[kc] < kRaiseIf * w_[k_new]) k_new = std::min(kc, k_top_);
+                }
+                if (rejected) {
+                    k_new = std::min(k_new, kc);
+                    h_new = std::min(H, hh_[k_new]);
+                } else if (k_new <= kc) {
+                    h_new = hh_[k_new];
+                } else {
+                    h_new = hh_[kc] * work_[k_new] / work_[kc];  // H_{k+1} ~ H_k A_{k+1} / A_k
+                }
+            }
+            // A step cut short by dt_max says little about the next one: keep the order and the longer step.
+            if (limited) {
+                h_next_ = std::max(h_next_, h_new);
+            } else {
+                k_ = k_new;
+                h_next_ = h_new;
+            }
+            first_ = false;
+            end_ = y + T_[0];
+            sys.derivative(t + H, end_, f1_);
             ++rhs_;
-            if (sys.event_pending()) {
-                const double s = locate_event_on_hermite(sys, t, H, y, f0, T_[k_ - 1], f1_, interp_, work_f_, rhs_);
+            // An event may also hold inside a long step only (a node grazing roll 2 and leaving
+            // it before the step's end): the system checks the step's path for one.
+            const double s_end = event_in_step(sys, t, H, y, f0, end_, f1_, inside_, work_f_, rhs_);
+            if (s_end > 0.0) {
+                // Located on the interpolant, then refined with steps of line kc itself: the cubic
+                // Hermite interpolant misses the stiff components' relaxation over a long step
+                // (at 100 us steps it put an attach's state 1e-4 off in eps_T).
+                double slope = 0.0;
+                const double s_h =
+                    locate_event_on_hermite(sys, t, H, y, f0, end_, f1_, interp_, work_f_, rhs_, &slope, s_end);
+                interp_ = s_end < 1.0 ? inside_ : end_;  // where the event holds, should no refined state be kept
+                event_y_ = y;
+                auto margin_after_step = [&](double s) {
+                    for (int j = 1; j <= kc; ++j) line(sys, t, event_y_, f0, s * H, j);
+                    end_ = event_y_ + T_[0];
+                    sys.derivative(t + s * H, end_, work_f_);
+                    ++rhs_;
+                    return sys.event_margin();
+                };
+                const double s = refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = end_; }, s_end);
                 y = interp_;
                 // The caller applies the event here: contacts and the node count change.
                 jacobian_age_ = -1;
                 return {s * H, true};
             }
-            y = T_[k_ - 1];
+            y = end_;
             return {H, false};
         }
         ++rejected_;
+        rejected = true;
         // As in SEULEX, a rejected step is retried with a Jacobian at its start, unless its error
         // is that of the step size alone.
-        if (jacobian_age_ > 0 && (!ok || stale_error_ * jacobian_age_ > kStaleShare * err)) compute_jacobian(sys, t, y, f0);
-        H *= ok ? std::max(0.2, 0.9 * std::pow(err, -1.0 / k_)) : 0.25;
+        if (jacobian_age_ > 0 && (failed || stale_error_ * jacobian_age_ > kStaleShare * err)) compute_jacobian(sys, t, y, f0);
+        if (failed || reached == 0) {
+            H *= 0.25;
+        } else {
+            int k_new = std::min({k_, reached, k_top_});
+            if (!opt_.fixed_order && k_new > 2 && w_[k_new - 1] < kLowerIf * w_[k_new]) --k_new;
+            if (!opt_.fixed_order) k_ = k_new;
+            H = std::min(hh_[k_new], 0.9 * H);
+        }
         if (H < 1e-14) throw std::runtime_error("linear implicit extrapolation: step size underflow");
     }
 }

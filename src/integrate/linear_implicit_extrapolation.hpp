@@ -1,7 +1,8 @@
-// Linearly implicit Euler with extrapolation (Deuflhard; Hairer & Wanner's SEULEX, fixed order):
-// stiff damping and bond forces are treated through the banded Jacobian, so the step is set by
-// accuracy (rtol) instead of the explicit stability limit a0^2 / (2 nu). Events are located on
-// the step's cubic Hermite interpolant by the Illinois method and the step is cut there.
+// Linearly implicit Euler with extrapolation (Deuflhard; Hairer & Wanner's SEULEX, with its order
+// and step control): stiff damping and bond forces are treated through the banded Jacobian, so the
+// step is set by accuracy (rtol) instead of the explicit stability limit a0^2 / (2 nu). Events are
+// located on the step's cubic Hermite interpolant by the Illinois method, refined by secant steps
+// of the accepted line, and the step is cut there.
 // The Jacobian is kept across steps while it stays a good approximation (see step()).
 #pragma once
 
@@ -15,8 +16,15 @@ namespace opendraw {
 
 class LinearImplicitExtrapolation final : public Stepper {
 public:
-    // stages k: sequence n_j = 1, 2, ..., k (order k); rtol against the system's state scales.
-    LinearImplicitExtrapolation(int stages, double rtol, double first_step_s);
+    struct Options {
+        // k_max: lines of the tableau, n_j = 1, 2, ..., k_max substeps; T_{k,k} has order k. The
+        // order control aims at k <= k_max - 1, so that its window k - 1, k, k + 1 fits.
+        int max_lines = 6;
+        double rtol = 1e-6;  // against the system's state scales, RMS norm
+        double first_step_s = 1e-6;
+        bool fixed_order = false;  // always all k_max lines (order k_max), step control only
+    };
+    explicit LinearImplicitExtrapolation(const Options& options);
 
     Result step(OdeSystem& sys, double t, Eigen::VectorXd& y, const Eigen::VectorXd& f0, double dt_max) override;
     long rhs_evaluations() const override { return rhs_; }
@@ -25,28 +33,40 @@ public:
     // Difference the derivative even when the system has an analytic Jacobian (the benchmark's
     // comparison of the two).
     void use_differenced_jacobian(bool on) { differences_only_ = on; }
+    // Line the order control aims at for the next step (its T_{k,k} has order k).
+    int target_lines() const { return k_; }
 
 private:
-    // Linearly implicit Euler with n substeps over H from (t, y), result in out.
-    bool sequence(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0, double H, int n,
-                  Eigen::VectorXd& out);
+    // Line j (1-based) over H from (t, y): the linearly implicit Euler with n_j = j substeps into
+    // T_[j-1], then Aitken-Neville, so that T_[0] = T_{j,j} and T_[1] = T_{j,j-1}. False if its
+    // matrix is singular or the line is not finite.
+    bool line(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0, double H, int j);
     // One linear solve (I - h J) delta = r, in place on r (state order).
     void solve_step(double h, Eigen::VectorXd& r);
     // Takes the system's band structure; true if it differs from the one the Jacobian was made for.
     bool update_structure(const OdeSystem& sys, const Eigen::VectorXd& y);
     void compute_jacobian(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0);
-    // Root-mean-square of v against rtol times the state scales.
-    double scaled_norm(const Eigen::VectorXd& v) const;
+    // Scaled RMS of T_{j,j} - T_{j,j-1}; also sets the step proposal hh_[j] and work per unit step w_[j].
+    double estimate(int j, double H);
+    // The error model's part of line j at step H with a fresh Jacobian.
+    double fresh_part(int j, double H) const;
 
-    int k_;
-    double rtol_;
+    Options opt_;
     bool differences_only_ = false;
+    int k_;      // target line of the convergence window k-1, k, k+1
+    int k_top_;  // largest target line
     double h_next_;
+    bool first_ = true;
     long rhs_ = 0, jacobians_ = 0, rejected_ = 0;
+    std::vector<double> work_;  // A_j: cost of lines 1..j in derivative calls (linear algebra included)
+    std::vector<double> hh_, w_;
+    std::vector<double> err_;  // each line's estimate in the last attempt
     // Jacobian reuse: accepted steps since it was computed (-1: none valid for the system as it
-    // is); the error model err = fresh_error H^k + stale_error age, fitted on the last attempts.
+    // is); line j's error modelled as fresh_error[j] H^j + stale_error age, fresh_error fitted on
+    // the attempt with the fresh Jacobian, stale_error on the later ones.
     int jacobian_age_ = -1;
-    double fresh_error_ = 0.0, stale_error_ = 0.0;
+    std::vector<double> fresh_error_;
+    double stale_error_ = 0.0;
     Eigen::Index dim_ = -1;
     // Full banded form, or the reduced form of a second-order system (solve for v only).
     BandStructure band_;
@@ -56,7 +76,7 @@ private:
     std::vector<Eigen::VectorXd> other_columns_;
     Eigen::VectorXd rhs_v_;
     std::vector<Eigen::VectorXd> T_;
-    Eigen::VectorXd f_, f_t_, delta_, rhs_banded_, work_y_, work_f_, f1_, scales_, interp_;
+    Eigen::VectorXd f_, f_t_, delta_, rhs_banded_, work_y_, work_f_, f1_, scales_, interp_, end_, event_y_, inside_;
 };
 
 }  // namespace opendraw

@@ -35,6 +35,13 @@ public:
     virtual bool event_pending() const { return false; }
     // Continuous form of the same test for root finding: > 0 exactly when event_pending().
     virtual double event_margin() const { return -1.0; }
+    // An event that holds only between two step ends (a node grazing a roll): the fraction s in
+    // (0, 1) of the step from y0 to y1 (H seconds, along the cubic Hermite path of the states'
+    // own q' = v) at which the system expects one to hold, or -1. Steppers with long steps ask it
+    // when neither end has an event.
+    virtual double event_inside_step(double /*H*/, const Eigen::VectorXd& /*y0*/, const Eigen::VectorXd& /*y1*/) const {
+        return -1.0;
+    }
     virtual BandStructure band_structure() const { return {}; }
     virtual SecondOrderStructure second_order_structure() const { return {}; }
     // The Jacobian of a second-order system at (t, y) in second_order_structure()'s order:

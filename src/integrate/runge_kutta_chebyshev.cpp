@@ -91,7 +91,7 @@ Stepper::Result RungeKuttaChebyshev::step(OdeSystem& sys, double t, Eigen::Vecto
     const bool new_layout = scales_.size() != y.size();
     if (new_layout) {
         scales_ = sys.state_scales(y);
-        for (Eigen::VectorXd* v : {&y_new_, &f1_, &yjm1_, &yjm2_, &work_, &interp_, &event_y_}) v->resize(y.size());
+        for (Eigen::VectorXd* v : {&y_new_, &f1_, &yjm1_, &yjm2_, &work_, &interp_, &event_y_, &inside_}) v->resize(y.size());
     }
     const double rho = kRhoSafety * spectral_radius_.update(sys, t, y, f0, scales_,
                                                            new_layout ? kPowerRestartIterations : 1, rhs_);
@@ -139,10 +139,10 @@ Stepper::Result RungeKuttaChebyshev::step(OdeSystem& sys, double t, Eigen::Vecto
         h_next_ = limited ? std::max(h_next_, h_new) : h_new;
         h_old_ = H;
         err_old_ = std::max(err, 1e-10);
-        if (sys.event_pending()) {
+        if (const double s_end = event_in_step(sys, t, H, y, f0, y_new_, f1_, inside_, work_, rhs_); s_end > 0.0) {
             double slope = 0.0;
-            const double s_h = locate_event_on_hermite(sys, t, H, y, f0, y_new_, f1_, interp_, work_, rhs_, &slope);
-            interp_ = y_new_;  // the accepted end, should no refined state be kept
+            const double s_h = locate_event_on_hermite(sys, t, H, y, f0, y_new_, f1_, interp_, work_, rhs_, &slope, s_end);
+            interp_ = s_end < 1.0 ? inside_ : y_new_;  // where the event holds, should no refined state be kept
             event_y_ = y;
             const int stages = s_;
             auto margin_after_step = [&](double frac) {
@@ -151,7 +151,7 @@ Stepper::Result RungeKuttaChebyshev::step(OdeSystem& sys, double t, Eigen::Vecto
                 ++rhs_;
                 return sys.event_margin();
             };
-            const double frac = refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = y_new_; });
+            const double frac = refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = y_new_; }, s_end);
             y = interp_;
             return {frac * H, true};
         }

@@ -43,7 +43,7 @@ private:
     int s_ = 2;
     long rhs_ = 0, rejected_ = 0;
     SpectralRadius spectral_radius_;
-    Eigen::VectorXd scales_, y_new_, f1_, yjm1_, yjm2_, work_, interp_, event_y_;
+    Eigen::VectorXd scales_, y_new_, f1_, yjm1_, yjm2_, work_, interp_, event_y_, inside_;
 };
 
 }  // namespace opendraw

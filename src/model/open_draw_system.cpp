@@ -232,6 +232,49 @@ double OpenDrawSystem::event_margin() const {
     return std::max(g, p.attach_margin_m / model_.a0);
 }
 
+double OpenDrawSystem::event_inside_step(double H, const Eigen::VectorXd& y0, const Eigen::VectorXd& y1) const {
+    const Model& m = model_;
+    const int k = n_ - 2;
+    const PackedLayout lay{k};
+    if (y0.size() != lay.dim() || y1.size() != lay.dim()) return -1.0;
+    double earliest = -1.0;
+    for (int i = 0; i < k; ++i) {
+        // Node i's path relative to roll 2's centre: p(s) = h00 p0 + h01 p1 + h10 H v0 + h11 H v1.
+        const double p0x = y0[lay.x() + i] - m.L, p0y = y0[lay.y() + i];
+        const double p1x = y1[lay.x() + i] - m.L, p1y = y1[lay.y() + i];
+        const double u0x = H * y0[lay.vx() + i], u0y = H * y0[lay.vy() + i];
+        const double u1x = H * y1[lay.vx() + i], u1y = H * y1[lay.vy() + i];
+        // |h10|, |h11| <= 4/27 and h00 + h01 = 1: the path keeps within that of the chord.
+        const double reach = std::hypot(p1x - p0x, p1y - p0y) +
+                             (4.0 / 27.0) * (std::hypot(u0x, u0y) + std::hypot(u1x, u1y));
+        if (std::min(std::hypot(p0x, p0y), std::hypot(p1x, p1y)) - reach > m.r2) continue;
+        auto gap = [&](double s) {  // |p(s)|^2 - r2^2, < 0 inside the roll
+            const double s2 = s * s, s3 = s2 * s;
+            const double h00 = 2 * s3 - 3 * s2 + 1, h01 = -2 * s3 + 3 * s2, h10 = s3 - 2 * s2 + s, h11 = s3 - s2;
+            const double x = h00 * p0x + h01 * p1x + h10 * u0x + h11 * u1x;
+            const double y = h00 * p0y + h01 * p1y + h10 * u0y + h11 * u1y;
+            return x * x + y * y - m.r2 * m.r2;
+        };
+        // The deepest sample, then golden-section search between its neighbours: a graze shorter
+        // than the sample spacing is found as long as the path's minimum lies in that bracket.
+        constexpr int kSamples = 16;
+        int best = 1;
+        double best_gap = gap(1.0 / kSamples);
+        for (int j = 2; j < kSamples; ++j)
+            if (const double g = gap(static_cast<double>(j) / kSamples); g < best_gap) best_gap = g, best = j;
+        double a = (best - 1.0) / kSamples, b = (best + 1.0) / kSamples;
+        constexpr double kGolden = 0.6180339887498949;
+        double c = b - kGolden * (b - a), d = a + kGolden * (b - a), gc = gap(c), gd = gap(d);
+        for (int it = 0; it < 40; ++it) {
+            if (gc < gd) b = d, d = c, gd = gc, c = b - kGolden * (b - a), gc = gap(c);
+            else a = c, c = d, gc = gd, d = a + kGolden * (b - a), gd = gap(d);
+        }
+        const double s = gc < gd ? c : d;
+        if (std::min({gc, gd, best_gap}) < 0.0 && s > 0.0 && s < 1.0 && (earliest < 0.0 || s < earliest)) earliest = s;
+    }
+    return earliest;
+}
+
 BandStructure OpenDrawSystem::band_structure() const {
     // Node-interleaved: phi0, then (x, y, vx, vy) of each free node, then psi_end. A free node's
     // acceleration depends on the nodes two either side (bending), i.e. 11 places in this order.

@@ -87,7 +87,10 @@ struct Numerics {
     double step_safety = 0.8;   // fraction of the stability bound used by auto
     int extrapolations = 2;
     double rtol = 1e-6;  // gbs, seulex: relative tolerance against a0 (positions), v2 (velocities)
-    int stages = 4;      // gbs: tableau lines k_max (order up to 2 k_max); seulex: stages (order)
+    // Tableau lines k_max of gbs (order up to 2 k_max) and seulex (order up to k_max); 0: the
+    // integrator's own default (effective_stages()).
+    int stages = 0;
+    int effective_stages() const { return stages > 0 ? stages : integrator == IntegratorKind::seulex ? 10 : 4; }
 };
 
 struct TimeControl {

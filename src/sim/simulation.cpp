@@ -98,15 +98,15 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
             stepper = std::make_unique<RichardsonEuler>(scene.numerics.extrapolations, result.macro_step_s);
             break;
         case IntegratorKind::seulex: {
-            auto seulex = std::make_unique<LinearImplicitExtrapolation>(scene.numerics.stages, scene.numerics.rtol,
-                                                                        first_step_s);
+            auto seulex = std::make_unique<LinearImplicitExtrapolation>(LinearImplicitExtrapolation::Options{
+                .max_lines = scene.numerics.effective_stages(), .rtol = scene.numerics.rtol, .first_step_s = first_step_s});
             seulex->use_differenced_jacobian(opts.differenced_jacobian);
             stepper = std::move(seulex);
             break;
         }
         case IntegratorKind::gbs:
             stepper = std::make_unique<GraggBulirschStoer>(GraggBulirschStoer::Options{
-                .max_columns = scene.numerics.stages, .rtol = scene.numerics.rtol, .first_step_s = first_step_s});
+                .max_columns = scene.numerics.effective_stages(), .rtol = scene.numerics.rtol, .first_step_s = first_step_s});
             break;
         case IntegratorKind::rkc:
             stepper = std::make_unique<RungeKuttaChebyshev>(
