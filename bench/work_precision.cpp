@@ -6,7 +6,7 @@
 //       peers, CVODE with its root finding on the event conditions (odeint locates no events);
 //   (c) the Fig 13 transient, 30 s at N = 40 (only with the argument "c": minutes).
 // The argument picks scenarios ("ab" by default); "40" in it skips N = 160. "r" runs (b) at
-// N = 160 with richardson_euler at steps of 1/48 and 1/160 of its stable one (about 40 min),
+// N = 160 with richardson_euler at steps of 1/64 and 1/96 of its stable one (about 25 min),
 // with gbs, seulex and rkc at rtol 1e-6 in the same run, for the ratio at equal accuracy.
 // Prints markdown tables and writes work_precision_<scenario>.png (error against wall time).
 #include <cairo.h>
@@ -466,7 +466,7 @@ int main(int argc, char** argv) {
         s.numerics.nodes = 160;
         s.time.end_s = 0.3;
         s.time.sample_interval_s = 1e-4;
-        const auto rows = scenario_events(s, 0.2, {1e-6}, 1e-11, {1.0 / 48, 1.0 / 160}, {});
+        const auto rows = scenario_events(s, 0.2, {1e-6}, 1e-11, {1.0 / 64, 1.0 / 96}, {});
         print_table("(b) steady state with events, 0.2-0.3 s, N = 160, richardson_euler at fine steps"
                     " (reference: gbs 6 lines, rtol 1e-11)", rows);
     }

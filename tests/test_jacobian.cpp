@@ -96,7 +96,7 @@ TEST(WebJacobian, MatchesCentralDifferencesOfTheDerivative) {
 
 // The Jacobian replaces 24 derivative calls (the banded differences) with one pass of the force
 // terms. Through releases and attaches seulex must then reach the same solution (within its
-// tolerance), 24 calls fewer per Jacobian.
+// tolerance) with fewer derivative calls.
 TEST(WebJacobian, SeulexWithItMatchesTheDifferencedRunThroughEvents) {
     RunningWeb web;
     Scene s = web.scene;
@@ -125,8 +125,9 @@ TEST(WebJacobian, SeulexWithItMatchesTheDifferencedRunThroughEvents) {
     EXPECT_GT(a.final_state.releases, 10);
     // Both runs meet rtol 1e-7 in eps_T (its error is ~3e-8 on (b)); 1e-7 between them.
     EXPECT_LT(worst, 1e-7);
-    // The differenced Jacobian costs 2 (5 + 5 + 1) + 2 = 24 calls (second_order_fd_jacobian), the
-    // analytic one none; the step sequences may differ by rounding only.
-    EXPECT_NEAR(static_cast<double>(d.rhs_evaluations - a.rhs_evaluations), 24.0 * d.jacobian_evaluations,
-                0.05 * 24.0 * d.jacobian_evaluations);
+    // seulex renews an analytic Jacobian every step (it costs no derivative call) and keeps a
+    // differenced one (24 calls) across steps: with the analytic one, fewer calls in all, and a
+    // Jacobian at every step.
+    EXPECT_EQ(a.jacobian_evaluations, a.steps);
+    EXPECT_LT(a.rhs_evaluations, d.rhs_evaluations);
 }

@@ -175,8 +175,10 @@ bool LinearImplicitExtrapolation::update_structure(const OdeSystem& sys, const E
 void LinearImplicitExtrapolation::compute_jacobian(OdeSystem& sys, double t, const Eigen::VectorXd& y,
                                                    const Eigen::VectorXd& f0) {
     ++jacobians_;
+    analytic_jacobian_ = false;
     if (!second_.empty()) {
-        if (differences_only_ || !sys.second_order_jacobian(t, y, K_, C_, other_columns_))
+        analytic_jacobian_ = !differences_only_ && sys.second_order_jacobian(t, y, K_, C_, other_columns_);
+        if (!analytic_jacobian_)
             rhs_ += second_order_fd_jacobian(sys, t, y, f0, second_, scales_, K_, C_, other_columns_, work_y_, work_f_);
     } else
         rhs_ += banded_fd_jacobian(sys, t, y, f0, band_, scales_, J_, work_y_, work_f_);
@@ -187,7 +189,10 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
                                                   const Eigen::VectorXd& f0, double dt_max) {
     scales_ = sys.state_scales(y);
     double H = std::min(h_next_, dt_max);
-    bool fresh = update_structure(sys, y) || jacobian_age_ < 0 || jacobian_age_ >= kMaxJacobianAge;
+    // An analytic Jacobian (about 5 derivative calls on the web, against about 60 for a step of 7
+    // lines) is renewed every step: the smaller steps a stale one forces cost more (on (a) at
+    // N = 160 and rtol 1e-10: 2937 steps with reuse against 973 without).
+    bool fresh = update_structure(sys, y) || jacobian_age_ < 0 || jacobian_age_ >= kMaxJacobianAge || analytic_jacobian_;
     // The step control aims line k's error at kSafe1 kSafe2^k; the model's fit, made at another
     // step and perhaps another line, is held to that.
     const double fresh_expected = std::min(fresh_part(k_, H), kSafe1 * std::pow(kSafe2, k_));

@@ -53,6 +53,7 @@ private:
 
     Options opt_;
     bool differences_only_ = false;
+    bool analytic_jacobian_ = false;  // the last Jacobian came from the system, not differences
     int k_;      // target line of the convergence window k-1, k, k+1
     int k_top_;  // largest target line
     double h_next_;
