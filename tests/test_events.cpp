@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <utility>
 
 #include "boundary/events.hpp"
 #include "boundary/rolls.hpp"
@@ -101,6 +102,36 @@ TEST(Attach, NodeInsideRoll2BecomesTheEndNodeAndDownstreamNodesAreDropped) {  //
     EXPECT_NEAR(s.y[kPsiEnd], std::atan2(dy, dx), 1e-12);
     EXPECT_EQ(s.attachments, 1);
     EXPECT_EQ(static_cast<int>(s.bond_modulus.size()), node);
+}
+
+// A node that grazes roll 2 between two step ends, outside at both (P15 inside a step): its
+// path is the chord between two points 0.1 mm outside the roll, at angles 0.05 rad apart (the
+// chord's middle is 0.11 mm inside) or 0.02 rad apart (the whole chord stays outside).
+TEST(Attach, AGrazeBetweenStepEndsIsFoundOnTheNodesPath) {
+    const Scene scene;
+    const Model m = make_model(scene);
+    WebState s = make_initial_state(m);
+    const OpenDrawSystem sys(m, s);
+    const PackedLayout lay = s.layout();
+    const int i = lay.free_nodes - 3;
+    const double H = 1e-4, R = m.r2 + 1e-4;
+    for (auto [spread, inside] : {std::pair{0.05, true}, std::pair{0.02, false}}) {
+        Eigen::VectorXd y0 = s.y, y1 = s.y;
+        const double a = 2.0 - 0.5 * spread, b = 2.0 + 0.5 * spread;
+        y0[lay.x() + i] = m.L + R * std::cos(a), y0[lay.y() + i] = R * std::sin(a);
+        y1[lay.x() + i] = m.L + R * std::cos(b), y1[lay.y() + i] = R * std::sin(b);
+        // Velocities along the chord: the Hermite path is the chord itself.
+        for (Eigen::VectorXd* y : {&y0, &y1}) {
+            (*y)[lay.vx() + i] = (y1[lay.x() + i] - y0[lay.x() + i]) / H;
+            (*y)[lay.vy() + i] = (y1[lay.y() + i] - y0[lay.y() + i]) / H;
+        }
+        const double s_in = sys.event_inside_step(H, y0, y1);
+        if (inside) {
+            EXPECT_NEAR(s_in, 0.5, 1e-6);  // the deepest point, the chord's middle
+        } else {
+            EXPECT_EQ(s_in, -1.0);
+        }
+    }
 }
 
 TEST(System, ForceLoopAndStepperAllocateNothingPerStep) {

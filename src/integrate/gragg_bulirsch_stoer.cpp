@@ -142,6 +142,7 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
         for (Eigen::VectorXd* v : {&z_prev_, &z_, &f_, &f1_, &interp_, &event_y_, &inside_}) v->resize(y.size());
     }
     rho_ = spectral_radius_.update(sys, t, y, f0, scales_, new_layout ? kPowerRestartIterations : 1, rhs_);
+    dt_max = std::min(dt_max, sys.max_step_s());  // the system's events' resolution
     double H = std::min({h_next_, dt_max, stable_step(k_)});
     bool rejected = false;
     for (int attempt = 0;; ++attempt) {

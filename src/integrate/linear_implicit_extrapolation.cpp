@@ -188,6 +188,7 @@ void LinearImplicitExtrapolation::compute_jacobian(OdeSystem& sys, double t, con
 Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eigen::VectorXd& y,
                                                   const Eigen::VectorXd& f0, double dt_max) {
     scales_ = sys.state_scales(y);
+    dt_max = std::min(dt_max, sys.max_step_s());  // the system's events' resolution
     double H = std::min(h_next_, dt_max);
     // An analytic Jacobian (about 5 derivative calls on the web, against about 60 for a step of 7
     // lines) is renewed every step: the smaller steps a stale one forces cost more (on (a) at

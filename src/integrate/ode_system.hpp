@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 namespace opendraw {
@@ -35,6 +36,9 @@ public:
     virtual bool event_pending() const { return false; }
     // Continuous form of the same test for root finding: > 0 exactly when event_pending().
     virtual double event_margin() const { return -1.0; }
+    // Longest step that resolves the system's events: over longer ones a margin can rise through
+    // zero and fall back between two step ends. The adaptive steppers cap their steps there.
+    virtual double max_step_s() const { return std::numeric_limits<double>::infinity(); }
     // An event that holds only between two step ends (a node grazing a roll): the fraction s in
     // (0, 1) of the step from y0 to y1 (H seconds, along the cubic Hermite path of the states'
     // own q' = v) at which the system expects one to hold, or -1. Steppers with long steps ask it

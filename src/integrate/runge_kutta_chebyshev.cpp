@@ -95,6 +95,7 @@ Stepper::Result RungeKuttaChebyshev::step(OdeSystem& sys, double t, Eigen::Vecto
     }
     const double rho = kRhoSafety * spectral_radius_.update(sys, t, y, f0, scales_,
                                                            new_layout ? kPowerRestartIterations : 1, rhs_);
+    dt_max = std::min(dt_max, sys.max_step_s());  // the system's events' resolution
     double H = std::min(h_next_, dt_max);
     // At the stage bound the step is what s stages keep stable.
     const double h_stage_cap = (static_cast<double>(kMaxStages) * kMaxStages - 1.0) / (1.54 * rho);

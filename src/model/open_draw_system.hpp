@@ -37,6 +37,8 @@ public:
     void derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) override;
     bool event_pending() const override { return probe_.any_event(); }
     double event_margin() const override;
+    // An eighth of the release interval a0 / v2 (see the definition).
+    double max_step_s() const override;
     // P15 between step ends: the deepest point of the first free node's path into roll 2.
     double event_inside_step(double H, const Eigen::VectorXd& y0, const Eigen::VectorXd& y1) const override;
     BandStructure band_structure() const override;
