@@ -121,7 +121,7 @@ TEST(Cli, RunWritesTheContractedFiles) {
     const std::string summary = read_text(out / "summary.json");
     for (const char* key : {"\"scene\": \"short_run\"", "\"status\":", "\"t_end_s\": 0.004", "\"eps_T_final\":",
                             "\"eps_max\":", "\"phi1_deg_final\":", "\"nodes_final\":", "\"releases\":",
-                            "\"integrator\": \"gbs\"", "\"steps\":", "\"rhs_evaluations\":", "\"wall_s\":"})
+                            "\"integrator\": \"seulex\"", "\"steps\":", "\"rhs_evaluations\":", "\"wall_s\":"})
         EXPECT_NE(summary.find(key), std::string::npos) << key << "\n" << summary;
 
     const std::string profile = read_text(out / "profile_0.002.csv");

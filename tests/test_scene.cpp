@@ -332,7 +332,7 @@ TEST_F(SceneLoader, WrongTypeNamesTheExpectedType) {
                  {"valid: auto or > 0 s"});
     // One integrator's keys given to another would be ignored: an error, naming the default.
     expect_error("numerics:\n  macro_step_s: 1.0e-6\n", "2:numerics.macro_step_s: ",
-                 {"applies to numerics.integrator: richardson_euler only", "is gbs (the default)"});
+                 {"applies to numerics.integrator: richardson_euler only", "is seulex (the default)"});
     expect_error("numerics: {integrator: seulex, extrapolations: 3}\n", "1:numerics.extrapolations: ",
                  {"richardson_euler only", "integrator is seulex;"});
     expect_error("numerics: {integrator: richardson_euler, rtol: 1.0e-8}\n", "1:numerics.rtol: ",

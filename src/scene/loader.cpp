@@ -859,7 +859,8 @@ void Loader::check_relations() {
     }
 
     // Keys of one integrator given to another would be silently ignored (the default changed from
-    // richardson_euler to gbs, so an older scene setting macro_step_s must say which it wants).
+    // richardson_euler to gbs and then to seulex, so an older scene setting macro_step_s must say
+    // which it wants).
     const bool fixed_step = scene_.numerics.integrator == IntegratorKind::richardson_euler;
     for (const char* key : {"numerics.macro_step_s", "numerics.step_safety", "numerics.extrapolations"})
         if (!fixed_step && given_.contains(key))

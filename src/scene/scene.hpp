@@ -81,8 +81,9 @@ struct Forces {
 
 struct Numerics {
     int nodes = 40;
-    // gbs: at N = 40 the fastest method that meets issue 4's accuracy (README, "Integrators").
-    IntegratorKind integrator = IntegratorKind::gbs;
+    // seulex: the fastest method that meets issue 4's accuracy on (b) at N = 40 and N = 160, and
+    // the fastest on (c) (README, "Integrators").
+    IntegratorKind integrator = IntegratorKind::seulex;
     double macro_step_s = 0.0;  // 0 = chosen from the stability bound (auto)
     double step_safety = 0.8;   // fraction of the stability bound used by auto
     int extrapolations = 2;
