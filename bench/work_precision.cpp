@@ -108,10 +108,12 @@ void plot(const std::string& path, const std::string& title, const std::vector<R
     std::map<std::string, std::vector<const Row*>> by;
     for (const Row& r : rows)
         if (r.err_eps > 0 && std::isfinite(r.err_eps)) by[r.method].push_back(&r);
-    // Okabe-Ito, then black and grey: one colour per method up to ten (the table has at most nine).
+    // Okabe-Ito, then black, grey and four darker tones: one colour per method up to fourteen (the
+    // table of (a) has eleven).
     const double colors[][3] = {{0.90, 0.62, 0.0}, {0.34, 0.71, 0.91}, {0.0, 0.62, 0.45}, {0.94, 0.89, 0.26},
                                 {0.0, 0.45, 0.70}, {0.84, 0.37, 0.0},  {0.80, 0.47, 0.65}, {0.0, 0.0, 0.0},
-                                {0.55, 0.55, 0.55}, {0.45, 0.25, 0.10}};
+                                {0.55, 0.55, 0.55}, {0.45, 0.25, 0.10}, {0.60, 0.0, 0.15}, {0.0, 0.35, 0.35},
+                                {0.35, 0.20, 0.55}, {0.50, 0.50, 0.0}};
     constexpr int kColors = sizeof colors / sizeof colors[0];
     int ci = 0, li = 0;
     for (auto& [name, pts] : by) {
