@@ -1,6 +1,7 @@
 #include "integrate/gragg_bulirsch_stoer.hpp"
 
 #include "integrate/event_location.hpp"
+#include "integrate/order_selection.hpp"
 #include "integrate/spectral_radius.hpp"
 
 #include <algorithm>
@@ -17,8 +18,6 @@ namespace {
 // ODEX's step-size factors (HNW II.9, step size control): h_j = H * kSafe2 * (kSafe1 / err_j)^(1/(2j-1)),
 // with h_j / H between kFacMin^(1/(2j-1)) / kFacMax and kFacMin^(-1/(2j-1)).
 constexpr double kSafe1 = 0.65, kSafe2 = 0.94, kFacMin = 0.02, kFacMax = 4.0;
-// ODEX's order control on the work per unit step W_j = A_j / h_j (HNW II.9, order selection).
-constexpr double kLowerIf = 0.8, kRaiseIf = 0.9;
 // A step that is still rejected after this many tries has collapsed (a numerical failure).
 constexpr int kMaxRejections = 100;
 // Fraction of a line's real stability interval used: the power method approaches rho from below.
@@ -192,31 +191,14 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
             int k_new = k_;
             double h_new = hh_[kc];
             if (!opt_.fixed_order) {
-                // Order selection (HNW II.9, ODEX): lower the line if that costs less per unit step,
-                // raise it if the gain in step size outweighs the work of one more line. A line
-                // whose stability bound alone costs more per unit step than line kc is not tried.
+                // Order selection (HNW II.9, ODEX). A line whose stability bound alone costs more
+                // per unit step than line kc is not tried, and a raised line's step stays within
+                // its stability interval.
                 auto may_raise = [&](int j) { return j <= k_top_ && work_[j] / stable_step(j) < w_[kc]; };
-                if (kc == 2) {
-                    k_new = !rejected && may_raise(3) ? 3 : 2;
-                } else if (kc <= k_) {
-                    k_new = kc;
-                    if (w_[kc - 1] < kLowerIf * w_[kc]) k_new = kc - 1;
-                    if (w_[kc] < kRaiseIf * w_[kc - 1] && may_raise(kc + 1)) k_new = kc + 1;
-                } else {
-                    k_new = kc - 1;
-                    if (kc > 3 && w_[kc - 2] < kLowerIf * w_[kc - 1]) k_new = kc - 2;
-                    if (w_[kc] < kRaiseIf * w_[k_new]) k_new = std::min(kc, k_top_);
-                }
-                if (rejected) {
-                    // No growth right after a rejection.
-                    k_new = std::min(k_new, kc);
-                    h_new = std::min(H, hh_[k_new]);
-                } else if (k_new <= kc) {
-                    h_new = hh_[k_new];
-                } else {
-                    // H_{k+1} ~ H_k A_{k+1} / A_k, within line k+1's stability
-                    h_new = std::min(hh_[kc] * work_[k_new] / work_[kc], stable_step(k_new));
-                }
+                const OrderChoice c = select_order(kc, k_, k_top_, rejected, H, w_, hh_, work_, may_raise,
+                                                   [&](int j) { return stable_step(j); });
+                k_new = c.line;
+                h_new = c.step_s;
             }
             // A step cut short by dt_max says little about the next one: keep the order and the longer step.
             if (limited) {
@@ -255,7 +237,7 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
         }
         // Rejected at line `reached` (HNW II.9): retry at the line and step the estimates favour.
         int k_new = std::min({k_, reached, k_top_});
-        if (!opt_.fixed_order && k_new > 2 && w_[k_new - 1] < kLowerIf * w_[k_new]) --k_new;
+        if (!opt_.fixed_order && k_new > 2 && w_[k_new - 1] < kLowerOrderIf * w_[k_new]) --k_new;
         if (!opt_.fixed_order) k_ = k_new;
         // Every rejected line had err > 1, so its proposal is shorter; the cap guards the lines below the window.
         H = std::min(hh_[k_new], 0.9 * H);

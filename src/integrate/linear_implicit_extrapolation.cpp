@@ -1,9 +1,11 @@
 #include "integrate/linear_implicit_extrapolation.hpp"
 
 #include "integrate/event_location.hpp"
+#include "integrate/order_selection.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace opendraw {
@@ -12,8 +14,6 @@ namespace {
 
 // Step-size factors: h_j = H * kSafe2 * (kSafe1 / err_j)^(1/j), within [0.2, 4] H (SEULEX's bounds).
 constexpr double kSafe1 = 0.8, kSafe2 = 0.93, kFacMin = 0.2, kFacMax = 4.0;
-// Order control on the work per unit step W_j = A_j / h_j, as in ODEX and SEULEX (HNW II.9, IV.9).
-constexpr double kLowerIf = 0.8, kRaiseIf = 0.9;
 // Cost of one line's banded factorization and of one substep's solve (with the K product), in
 // derivative calls: measured on the web at N = 40 and N = 160 (1.3-1.6 and 1.0-1.4), rounded.
 constexpr double kFactorCost = 1.5, kSolveCost = 1.2;
@@ -254,27 +254,11 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
             int k_new = k_;
             double h_new = hh_[kc];
             if (!opt_.fixed_order) {
-                // Order selection (HNW II.9, as gbs): lower the line if that costs less per unit
-                // step, raise it if the gain in step size outweighs the work of one more line.
-                if (kc == 2) {
-                    k_new = !rejected && k_top_ >= 3 ? 3 : 2;
-                } else if (kc <= k_) {
-                    k_new = kc;
-                    if (w_[kc - 1] < kLowerIf * w_[kc]) k_new = kc - 1;
-                    if (w_[kc] < kRaiseIf * w_[kc - 1] && kc + 1 <= k_top_) k_new = kc + 1;
-                } else {
-                    k_new = kc - 1;
-                    if (kc > 3 && w_[kc - 2] < kLowerIf * w_[kc - 1]) k_new = kc - 2;
-                    if (w_[kc] < kRaiseIf * w_[k_new]) k_new = std::min(kc, k_top_);
-                }
-                if (rejected) {
-                    k_new = std::min(k_new, kc);
-                    h_new = std::min(H, hh_[k_new]);
-                } else if (k_new <= kc) {
-                    h_new = hh_[k_new];
-                } else {
-                    h_new = hh_[kc] * work_[k_new] / work_[kc];  // H_{k+1} ~ H_k A_{k+1} / A_k
-                }
+                const OrderChoice c = select_order(
+                    kc, k_, k_top_, rejected, H, w_, hh_, work_, [&](int j) { return j <= k_top_; },
+                    [](int) { return std::numeric_limits<double>::infinity(); });
+                k_new = c.line;
+                h_new = c.step_s;
             }
             // A step cut short by dt_max says little about the next one: keep the order and the longer step.
             if (limited) {
@@ -324,7 +308,7 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
             H *= 0.25;
         } else {
             int k_new = std::min({k_, reached, k_top_});
-            if (!opt_.fixed_order && k_new > 2 && w_[k_new - 1] < kLowerIf * w_[k_new]) --k_new;
+            if (!opt_.fixed_order && k_new > 2 && w_[k_new - 1] < kLowerOrderIf * w_[k_new]) --k_new;
             if (!opt_.fixed_order) k_ = k_new;
             H = std::min(hh_[k_new], 0.9 * H);
         }
