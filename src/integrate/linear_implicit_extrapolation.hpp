@@ -33,8 +33,6 @@ public:
     // Difference the derivative even when the system has an analytic Jacobian (the benchmark's
     // comparison of the two).
     void use_differenced_jacobian(bool on) { differences_only_ = on; }
-    // Line the order control aims at for the next step (its T_{k,k} has order k).
-    int target_lines() const { return k_; }
 
 private:
     // Line j (1-based) over H from (t, y): the linearly implicit Euler with n_j = j substeps into
