@@ -446,6 +446,7 @@ int main(int argc, char** argv) {
     if (which.find('b') != std::string::npos) {
         for (int n : {40, 160}) {
             if (which.find("40") != std::string::npos && n != 40) continue;
+            if (which.find("160") != std::string::npos && n != 160) continue;
             Scene s;
             s.name = "wp_b";
             s.numerics.nodes = n;

@@ -55,6 +55,7 @@ struct OscillatorCrossing final : OdeSystem {
     }
     bool event_pending() const override { return event_margin() > 0.0; }
     double event_margin() const override { return 0.5 - q; }
+    BandStructure band_structure() const override { return {{0, 1}, 1, 1}; }
 };
 
 // Steps OscillatorCrossing up to its event: the state handed back must be past the crossing, and

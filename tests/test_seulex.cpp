@@ -80,6 +80,16 @@ ReuseRun run_to(OdeSystem& sys, double rtol, double t_end, Eigen::VectorXd y,
 // rtol 1e-6 and below the stepper must keep it for several steps (at 1e-4 the steps run near the
 // renewal threshold of the error model and it need not), and at every tolerance the error must
 // still meet it, in the full banded form and in the reduced second-order form.
+// Issue 4, deliverable 3, as for gbs: the crossing at the method's accuracy. The refinement steps
+// on from the last accurate state short of the crossing with as few lines as its estimate allows
+// (two, mostly), so this also checks that those short steps keep the accuracy.
+TEST(Seulex, LocatesAnEventAtTheMethodsAccuracy) {
+    for (double rtol : {1e-6, 1e-8, 1e-10}) {
+        LinearImplicitExtrapolation stepper({.max_lines = 10, .rtol = rtol, .first_step_s = 0.1});
+        expect_crossing_at_method_accuracy(stepper, rtol, 30.0 * rtol);
+    }
+}
+
 TEST(Seulex, ReusesItsJacobianAcrossStepsAndStillMeetsItsTolerance) {
     for (double rtol : {1e-4, 1e-6, 1e-8}) {
         ProtheroRobinson pr(1e6);

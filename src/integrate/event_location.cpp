@@ -57,12 +57,12 @@ double locate_event_on_hermite(OdeSystem& sys, double t, double H, const Eigen::
     return b;
 }
 
-double refine_event_by_steps(double H, double s_guess, double slope,
-                             const std::function<double(double)>& margin_after_step, const std::function<void()>& keep,
-                             double s_end) {
+RefinedEvent refine_event_by_steps(double H, double s_guess, double slope,
+                                   const std::function<double(double)>& margin_after_step,
+                                   const std::function<void()>& keep, double s_end) {
     // Crossing times are resolved to 1e-13 s, about 2e-8 of a step at N = 40.
     const double s_tol = 1e-13 / H;
-    double a = 0.0, b = s_end;  // the margin is < 0 at a and > 0 at b
+    double a = 0.0, b = s_end;  // the margin is <= 0 at a and > 0 at b
     bool kept = false;
     double s = std::clamp(s_guess, s_tol, s_end), s_prev = 0.0, g_prev = 0.0;
     for (int it = 0; it < 8; ++it) {
@@ -74,19 +74,27 @@ double refine_event_by_steps(double H, double s_guess, double slope,
         } else {
             a = s;
         }
-        // Secant on the last two accurate points; the interpolant's slope for the first.
+        if (b - a <= s_tol) break;
+        // Secant on the last two accurate points (the interpolant's slope for the first), aimed
+        // half a tolerance past the crossing, so that a converged iterate holds the event. A
+        // margin at its rounding noise (exactly 0, say) only moves the next point past it.
         const double dg = it == 0 ? slope : (g - g_prev) / (s - s_prev);
-        double s_new = dg > 0.0 && std::isfinite(dg) ? s - g / dg : 0.5 * (a + b);
-        if (!(s_new > a && s_new < b)) s_new = 0.5 * (a + b);
-        if (std::abs(s_new - s) <= s_tol || b - a <= s_tol) {
-            if (g > 0.0) break;
-            // Converged from below: one more step just past the crossing.
-            s_new = std::min(b, s + 2.0 * std::max(std::abs(s_new - s), s_tol));
-            if (s_new >= b) break;
+        double s_new = 0.5 * (a + b);
+        if (dg > 0.0 && std::isfinite(dg)) {
+            const double correction = g / dg;
+            if (g > 0.0 && std::abs(correction) <= s_tol) break;
+            s_new = s - correction + 0.5 * s_tol;
+            if (!(s_new > a && s_new < b)) s_new = 0.5 * (a + b);
         }
         s_prev = s, g_prev = g, s = s_new;
     }
-    return kept ? b : s_end;
+    if (kept) return {b, true};
+    if (s_end >= 1.0) return {s_end, true};
+    // A point inside the step that held on the interpolant only: accurate steps see no event
+    // there, so the whole step is taken (its end, stepped to afresh, decides).
+    const bool holds = margin_after_step(1.0) > 0.0;
+    keep();
+    return {1.0, holds};
 }
 
 }  // namespace opendraw

@@ -32,13 +32,20 @@ double locate_event_on_hermite(OdeSystem& sys, double t, double H, const Eigen::
                                double* margin_slope = nullptr, double s_end = 1.0);
 
 // The interpolant's crossing s_guess is only as accurate as the interpolant (O(H^4)), which would
-// cap the global error's order through events. Secant iterations on s -> the margin after an
-// accurate step of s H from the step's start (`margin_after_step`) move it to the method's own
-// crossing; `keep` stores the state just stepped to, called for the nearest state past the
-// crossing. Starts from the interpolant's slope of the margin (per unit s) and returns the final s,
-// or s_end when no state past the crossing closer than s_end was found (nothing kept then).
-double refine_event_by_steps(double H, double s_guess, double slope,
-                             const std::function<double(double)>& margin_after_step, const std::function<void()>& keep,
-                             double s_end = 1.0);
+// cap the global error's order through events. Secant iterations on s -> the margin of the
+// accurate state at t + s H (`margin_after_step`) move it to the method's own crossing; each s
+// asked for lies past every earlier one whose margin was <= 0, so a stepper may step on from the
+// last of those. `keep` stores the state just stepped to, called for the nearest state past the
+// crossing. Starts from the interpolant's slope of the margin (per unit s) and returns the final
+// s with holds = true, or s_end when no state past the crossing closer than s_end was found
+// (nothing kept then). When s_end < 1 came from the interpolant and no accurate step confirms
+// it, there is no event: the whole step is taken and kept, {1, false}.
+struct RefinedEvent {
+    double s;
+    bool holds;
+};
+RefinedEvent refine_event_by_steps(double H, double s_guess, double slope,
+                                   const std::function<double(double)>& margin_after_step,
+                                   const std::function<void()>& keep, double s_end = 1.0);
 
 }  // namespace opendraw

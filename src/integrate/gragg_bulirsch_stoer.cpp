@@ -222,9 +222,10 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
                     ++rhs_;
                     return sys.event_margin();
                 };
-                const double s = refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = T_[0]; }, s_end);
+                const auto [s, holds] =
+                    refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = T_[0]; }, s_end);
                 y = interp_;
-                return {s * H, true};
+                return {s * H, holds};
             }
             y = T_[0];
             return {H, false};

@@ -109,7 +109,7 @@ double LinearImplicitExtrapolation::fresh_part(int j, double H) const {
     return 0.0;
 }
 
-double LinearImplicitExtrapolation::estimate(int j, double H) {
+double LinearImplicitExtrapolation::scaled_difference() const {
     // Root-mean-square of the scaled error, as in Hairer's and SUNDIALS' codes: a transient at one
     // node after a release is measured against the whole web, not alone.
     double sum = 0.0;
@@ -117,7 +117,11 @@ double LinearImplicitExtrapolation::estimate(int j, double H) {
         const double e = (T_[0][i] - T_[1][i]) / (opt_.rtol * scales_[i]);
         sum += e * e;
     }
-    const double err = std::sqrt(sum / static_cast<double>(T_[0].size()));
+    return std::sqrt(sum / static_cast<double>(T_[0].size()));
+}
+
+double LinearImplicitExtrapolation::estimate(int j, double H) {
+    const double err = scaled_difference();
     // T_{j,j-1} has order j - 1, so the estimate of its local error scales as H^j.
     const double expo = 1.0 / j;
     const double shrink = std::clamp(std::pow(err / kSafe1, expo) / kSafe2, 1.0 / kFacMax, 1.0 / kFacMin);
@@ -282,19 +286,31 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
                 const double s_h =
                     locate_event_on_hermite(sys, t, H, y, f0, end_, f1_, interp_, work_f_, rhs_, &slope, s_end);
                 interp_ = s_end < 1.0 ? inside_ : end_;  // where the event holds, should no refined state be kept
+                // Each state refinement finds short of the crossing becomes the start of the next
+                // step (the anchor): after the first iterate the steps left are short, and the
+                // lines they need (as many as the step control's estimate asks, at least two,
+                // at most kc) are few.
                 event_y_ = y;
+                anchor_f_ = f0;
+                double anchor_s = 0.0;
                 auto margin_after_step = [&](double s) {
-                    for (int j = 1; j <= kc; ++j) line(sys, t, event_y_, f0, s * H, j);
+                    for (int j = 1; j <= kc; ++j) {
+                        line(sys, t + anchor_s * H, event_y_, anchor_f_, (s - anchor_s) * H, j);
+                        if (j >= 2 && scaled_difference() <= 1.0) break;
+                    }
                     end_ = event_y_ + T_[0];
                     sys.derivative(t + s * H, end_, work_f_);
                     ++rhs_;
-                    return sys.event_margin();
+                    const double g = sys.event_margin();
+                    if (!(g > 0.0)) event_y_ = end_, anchor_f_ = work_f_, anchor_s = s;
+                    return g;
                 };
-                const double s = refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = end_; }, s_end);
+                const auto [s, holds] =
+                    refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = end_; }, s_end);
                 y = interp_;
                 // The caller applies the event here: contacts and the node count change.
-                jacobian_age_ = -1;
-                return {s * H, true};
+                if (holds) jacobian_age_ = -1;
+                return {s * H, holds};
             }
             y = end_;
             return {H, false};

@@ -44,6 +44,8 @@ private:
     // Takes the system's band structure; true if it differs from the one the Jacobian was made for.
     bool update_structure(const OdeSystem& sys, const Eigen::VectorXd& y);
     void compute_jacobian(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0);
+    // Scaled RMS of T_[0] - T_[1] (of T_{j,j} - T_{j,j-1} after line j), against rtol.
+    double scaled_difference() const;
     // Scaled RMS of T_{j,j} - T_{j,j-1}; also sets the step proposal hh_[j] and work per unit step w_[j].
     double estimate(int j, double H);
     // The error model's part of line j at step H with a fresh Jacobian.
@@ -75,7 +77,7 @@ private:
     std::vector<Eigen::VectorXd> other_columns_;
     Eigen::VectorXd rhs_v_;
     std::vector<Eigen::VectorXd> T_;
-    Eigen::VectorXd f_, f_t_, delta_, rhs_banded_, work_y_, work_f_, f1_, scales_, interp_, end_, event_y_, inside_;
+    Eigen::VectorXd f_, f_t_, delta_, rhs_banded_, work_y_, work_f_, f1_, scales_, interp_, end_, event_y_, anchor_f_, inside_;
 };
 
 }  // namespace opendraw

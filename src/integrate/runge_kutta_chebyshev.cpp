@@ -152,9 +152,10 @@ Stepper::Result RungeKuttaChebyshev::step(OdeSystem& sys, double t, Eigen::Vecto
                 ++rhs_;
                 return sys.event_margin();
             };
-            const double frac = refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = y_new_; }, s_end);
+            const auto [frac, holds] =
+                refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = y_new_; }, s_end);
             y = interp_;
-            return {frac * H, true};
+            return {frac * H, holds};
         }
         y = y_new_;
         return {H, false};

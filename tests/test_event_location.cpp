@@ -1,0 +1,57 @@
+// The refinement of an event's crossing with accurate steps (integrate/event_location.cpp), on
+// margins given as functions of s, and its "no event" verdict inside a step.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "integrate/event_location.hpp"
+
+using namespace opendraw;
+
+// A margin at its rounding noise: s - 0.3 on a grid of 1e-10, so it is exactly 0 over a band at
+// the crossing (as the attach margin r2 - |r| / a0 is, at 6e-14). The crossing must still be
+// found past it within the tolerance (1e-13 s over a 1e-5 s step: 1e-8 in s) in a few steps.
+TEST(EventRefinement, AMarginExactlyZeroAtTheCrossingIsSteppedPast) {
+    const double H = 1e-5, grid = 1e-10, s_tol = 1e-13 / H;
+    auto g = [&](double s) { return std::floor((s - 0.3) / grid) * grid; };
+    int calls = 0;
+    double kept_s = -1.0, last_s = -1.0;
+    auto margin_after_step = [&](double s) {
+        ++calls;
+        last_s = s;
+        return g(s);
+    };
+    // The interpolant's guess a little short, with the true slope.
+    const RefinedEvent r = refine_event_by_steps(H, 0.3 - 2e-9, 1.0, margin_after_step, [&] { kept_s = last_s; });
+    EXPECT_TRUE(r.holds);
+    EXPECT_EQ(r.s, kept_s);
+    EXPECT_GT(g(r.s), 0.0) << "the state handed back is past the crossing";
+    EXPECT_LT(r.s - (0.3 + grid), s_tol) << r.s;
+    EXPECT_LE(calls, 4);
+}
+
+// The secant converges on a smooth margin from a poor guess: the kept state is the nearest one
+// past the crossing, within the tolerance of it.
+TEST(EventRefinement, ConvergesOnASmoothMarginFromAPoorGuess) {
+    const double H = 1e-5, s_tol = 1e-13 / H, root = 0.61803398875;
+    auto g = [&](double s) { return std::exp(3.0 * (s - root)) - 1.0; };
+    double kept_s = -1.0, last_s = -1.0;
+    const RefinedEvent r = refine_event_by_steps(
+        H, 0.5, 1.0, [&](double s) { return last_s = s, g(s); }, [&] { kept_s = last_s; });
+    EXPECT_TRUE(r.holds);
+    EXPECT_EQ(r.s, kept_s);
+    EXPECT_GT(g(r.s), 0.0);
+    EXPECT_LT(r.s - root, 2.0 * s_tol);
+}
+
+// A point inside the step where the interpolant held the event (s_end < 1), and accurate steps
+// never do: there is no event; the whole step is taken, its end stepped to and kept.
+TEST(EventRefinement, AnInsideEventThatNoAccurateStepConfirmsIsNone) {
+    const double H = 1e-5;
+    double kept_s = -1.0, last_s = -1.0;
+    const RefinedEvent r = refine_event_by_steps(
+        H, 0.4, 1.0, [&](double s) { return last_s = s, -1e-3 - s * (1.0 - s); }, [&] { kept_s = last_s; }, 0.5);
+    EXPECT_FALSE(r.holds);
+    EXPECT_EQ(r.s, 1.0);
+    EXPECT_EQ(kept_s, 1.0);
+}
