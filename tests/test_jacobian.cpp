@@ -125,9 +125,11 @@ TEST(WebJacobian, SeulexWithItMatchesTheDifferencedRunThroughEvents) {
     EXPECT_GT(a.final_state.releases, 10);
     // Both runs meet rtol 1e-7 in eps_T (its error is ~3e-8 on (b)); 1e-7 between them.
     EXPECT_LT(worst, 1e-7);
-    // seulex renews an analytic Jacobian every step (it costs no derivative call) and keeps a
-    // differenced one (24 calls) across steps: with the analytic one, fewer calls in all, and a
-    // Jacobian at every step.
-    EXPECT_EQ(a.jacobian_evaluations, a.steps);
+    // seulex renews an analytic Jacobian (it costs no derivative call) at every step but over
+    // runs of steps of one length, for at most 3 of them; it keeps a differenced one (24 calls)
+    // longer: with the analytic one, fewer calls in all.
+    EXPECT_LE(a.jacobian_evaluations, a.steps);
+    EXPECT_GE(3 * a.jacobian_evaluations, a.steps);
+    EXPECT_LT(d.jacobian_evaluations, a.jacobian_evaluations);
     EXPECT_LT(a.rhs_evaluations, d.rhs_evaluations);
 }

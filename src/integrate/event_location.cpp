@@ -34,12 +34,15 @@ double locate_event_on_hermite(OdeSystem& sys, double t, double H, const Eigen::
         ++rhs;
         return sys.event_margin();
     };
-    // Illinois (regula falsi halving the stale end's value) on the event margin over s in [0, s_end].
+    // Illinois (regula falsi halving the stale end's value) on the event margin over s in [0, s_end],
+    // to 1e-12 s or 1e-6 of the step: the interpolant is no more accurate than that on the stiff
+    // components, and its crossing is only the start of refine_event_by_steps.
     double a = 0.0, b = s_end;
     double ga = margin(0.0), gb = margin(s_end);
     if (!(ga < 0.0) || !(gb > 0.0)) return s_end;
+    const double s_tol = std::max(1e-6, 1e-12 / H);
     int side = 0;
-    for (int it = 0; it < 60 && (b - a) * H > 1e-12; ++it) {
+    for (int it = 0; it < 60 && b - a > s_tol; ++it) {
         const double s = (a * gb - b * ga) / (gb - ga);
         const double gs = margin(s);
         if (gs > 0.0) {

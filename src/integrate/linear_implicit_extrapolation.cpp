@@ -31,6 +31,9 @@ LinearImplicitExtrapolation::LinearImplicitExtrapolation(const Options& options)
       w_(options.max_lines + 1),
       err_(options.max_lines + 1),
       fresh_error_(options.max_lines + 1, 0.0),
+      lines_lu_(options.max_lines + 1),
+      lu_h_(options.max_lines + 1, 0.0),
+      lu_jacobian_(options.max_lines + 1, -1),
       T_(options.max_lines) {
     if (opt_.max_lines < 2) throw std::invalid_argument("seulex: the error estimate needs at least two lines");
     opt_.fixed_order = opt_.fixed_order || opt_.max_lines == 2;  // two lines leave no order to choose
@@ -47,7 +50,7 @@ void LinearImplicitExtrapolation::solve_step(double h, Eigen::VectorXd& r) {
     if (second_.empty()) {
         const int dim = static_cast<int>(band_.order.size());
         for (int b = 0; b < dim; ++b) rhs_banded_[b] = r[band_.order[b]];
-        M_.solve(rhs_banded_.data());
+        M_->solve(rhs_banded_.data());
         for (int b = 0; b < dim; ++b) r[band_.order[b]] = rhs_banded_[b];
         return;
     }
@@ -60,7 +63,7 @@ void LinearImplicitExtrapolation::solve_step(double h, Eigen::VectorXd& r) {
     }
     K_.multiply_add(h, rhs_banded_.data(), rhs_v_.data());
     for (std::size_t o = 0; o < second_.other.size(); ++o) rhs_v_ += (h * r[second_.other[o]]) * other_columns_[o];
-    M_.solve(rhs_v_.data());
+    M_->solve(rhs_v_.data());
     for (int b = 0; b < n; ++b) {
         r[second_.v[b]] = rhs_v_[b];
         r[second_.q[b]] = rhs_banded_[b] + h * rhs_v_[b];
@@ -71,9 +74,19 @@ bool LinearImplicitExtrapolation::line(OdeSystem& sys, double t, const Eigen::Ve
                                        double H, int j) {
     const int n = j;
     const double h = H / n;
-    if (second_.empty()) M_.assign_identity_minus(h, J_);
-    else M_.assign_identity_minus(h, C_, h * h, K_);
-    if (!M_.factor()) return false;
+    // Line j's factors are kept while neither its h nor the Jacobian changes: steps of one length
+    // under a reused Jacobian (dt_max-bound runs) factor nothing.
+    M_ = &lines_lu_[j];
+    if (lu_h_[j] != h || lu_jacobian_[j] != jacobians_) {
+        if (second_.empty()) M_->assign_identity_minus(h, J_);
+        else M_->assign_identity_minus(h, C_, h * h, K_);
+        lu_h_[j] = h;
+        lu_jacobian_[j] = jacobians_;
+        if (!M_->factor()) {
+            lu_h_[j] = 0.0;
+            return false;
+        }
+    }
     // The tableau holds increments y_n - y: the extrapolation's weights grow fast with the line
     // (the harmonic sequence's), and on absolute positions (metres from roll 1's centre) their
     // rounding put a floor of ~1e-9 a0 under 10 lines; increments are ~H v, 300x smaller.
@@ -149,6 +162,10 @@ constexpr double kStaleShare = 0.25;
 constexpr double kFreshSpread = 2.0;
 // A bound on the age in accepted steps, as CVODE's 51 steps between Jacobians.
 constexpr int kMaxJacobianAge = 50;
+// An analytic Jacobian's bound, kept only over steps of one length. On (b) at N = 160 (steps at
+// dt_max, an event every 5 steps) a bound of 2 made the run 8 % faster, 3 10 %, 4 7 % (15
+// rejections against 3) and 6 3 % slower (224 rejections): the stale Jacobian's extra lines.
+constexpr int kMaxRepeatAge = 3;
 
 }  // namespace
 
@@ -196,8 +213,12 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
     double H = std::min(h_next_, dt_max);
     // An analytic Jacobian (about 5 derivative calls on the web, against about 60 for a step of 7
     // lines) is renewed every step: the smaller steps a stale one forces cost more (on (a) at
-    // N = 160 and rtol 1e-10: 2937 steps with reuse against 973 without).
-    bool fresh = update_structure(sys, y) || jacobian_age_ < 0 || jacobian_age_ >= kMaxJacobianAge || analytic_jacobian_;
+    // N = 160 and rtol 1e-10: 2937 steps with reuse against 973 without). Except when this step
+    // repeats the last one's length, as dt_max-bound runs do: then reuse keeps every line's
+    // factors too, for up to kMaxRepeatAge steps while the error model allows it.
+    const bool repeats = H == last_step_s_;
+    bool fresh = update_structure(sys, y) || jacobian_age_ < 0 || jacobian_age_ >= kMaxJacobianAge ||
+                 (analytic_jacobian_ && (!repeats || jacobian_age_ >= kMaxRepeatAge));
     // The step control aims line k's error at kSafe1 kSafe2^k; the model's fit, made at another
     // step and perhaps another line, is held to that.
     const double fresh_expected = std::min(fresh_part(k_, H), kSafe1 * std::pow(kSafe2, k_));
@@ -254,6 +275,7 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
         }
         if (accepted > 0) {
             ++jacobian_age_;
+            last_step_s_ = H;
             const int kc = accepted;
             int k_new = k_;
             double h_new = hh_[kc];

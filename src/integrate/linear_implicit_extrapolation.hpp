@@ -57,6 +57,7 @@ private:
     int k_;      // target line of the convergence window k-1, k, k+1
     int k_top_;  // largest target line
     double h_next_;
+    double last_step_s_ = 0.0;  // H of the last accepted step (before any cut at an event)
     bool first_ = true;
     long rhs_ = 0, jacobians_ = 0, rejected_ = 0;
     std::vector<double> work_;  // A_j: cost of lines 1..j in derivative calls (linear algebra included)
@@ -71,7 +72,13 @@ private:
     Eigen::Index dim_ = -1;
     // Full banded form, or the reduced form of a second-order system (solve for v only).
     BandStructure band_;
-    BandMatrix J_, M_;
+    BandMatrix J_;
+    // I - h J (or its reduced form) of each line, factored, with the h and the Jacobian (its
+    // serial number, jacobians_) it was made for; M_ is the one the solves use.
+    std::vector<BandMatrix> lines_lu_;
+    std::vector<double> lu_h_;
+    std::vector<long> lu_jacobian_;
+    BandMatrix* M_ = nullptr;
     SecondOrderStructure second_;
     BandMatrix K_, C_;
     std::vector<Eigen::VectorXd> other_columns_;
