@@ -134,6 +134,28 @@ TEST(Attach, AGrazeBetweenStepEndsIsFoundOnTheNodesPath) {
     }
 }
 
+// The web's derivative depends on t only through the roll speeds and the gust (seulex skips
+// df/dt otherwise): a modulus drop travels with the material, a speed ramp and a gust do not.
+TEST(System, DependsOnTimeOnlyThroughSpeedDrawAndGust) {
+    auto depends = [](const Scene& scene) {
+        const Model m = make_model(scene);
+        WebState s = make_initial_state(m);
+        return OpenDrawSystem(m, s).depends_on_time();
+    };
+    Scene scene;
+    EXPECT_FALSE(depends(scene));
+    scene.perturbations.push_back({PerturbedQuantity::youngs_modulus, RampShape::step, 0.001, 0.01, 0.0, 0.85});
+    EXPECT_FALSE(depends(scene));
+    for (PerturbedQuantity q : {PerturbedQuantity::machine_speed, PerturbedQuantity::draw}) {
+        Scene ramped = scene;
+        ramped.perturbations.push_back({q, RampShape::linear, 0.001, 0.01, 0.002, 1.05});
+        EXPECT_TRUE(depends(ramped));
+    }
+    Scene gusty = scene;
+    gusty.forces.air_gust.speed_m_per_s = 10.0;
+    EXPECT_TRUE(depends(gusty));
+}
+
 TEST(System, ForceLoopAndStepperAllocateNothingPerStep) {
     const Scene scene;
     const Model m = make_model(scene);

@@ -227,13 +227,17 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
         stale_error_ *= kForget;
     }
     if (fresh) compute_jacobian(sys, t, y, f0);
-    // df/dt by a forward difference over a step-relative interval, every step (one call): the
-    // time column of the augmented system's Jacobian, exact at (t, y) even when J is reused, so
-    // the h^2 f_t term follows fast inputs as before.
-    const double dt_probe = 1e-7 * std::max(h_next_, 1e-12) + 1e-15;
-    sys.derivative(t + dt_probe, y, f_t_);
-    ++rhs_;
-    f_t_ = (f_t_ - f0) / dt_probe;
+    // df/dt by a forward difference over a step-relative interval, every step of a system with
+    // inputs in time (one call): the time column of the augmented system's Jacobian, exact at
+    // (t, y) even when J is reused, so the h^2 f_t term follows fast inputs as before.
+    if (sys.depends_on_time()) {
+        const double dt_probe = 1e-7 * std::max(h_next_, 1e-12) + 1e-15;
+        sys.derivative(t + dt_probe, y, f_t_);
+        ++rhs_;
+        f_t_ = (f_t_ - f0) / dt_probe;
+    } else {
+        f_t_.setZero(y.size());
+    }
 
     bool rejected = false;
     for (;;) {

@@ -46,6 +46,9 @@ public:
     virtual double event_inside_step(double /*H*/, const Eigen::VectorXd& /*y0*/, const Eigen::VectorXd& /*y1*/) const {
         return -1.0;
     }
+    // False when the derivative depends on t only through the state (no inputs in time): the
+    // linearly implicit stepper then needs no df/dt.
+    virtual bool depends_on_time() const { return true; }
     virtual BandStructure band_structure() const { return {}; }
     virtual SecondOrderStructure second_order_structure() const { return {}; }
     // The Jacobian of a second-order system at (t, y) in second_order_structure()'s order:

@@ -283,6 +283,11 @@ double OpenDrawSystem::event_inside_step(double H, const Eigen::VectorXd& y0, co
     return earliest;
 }
 
+bool OpenDrawSystem::depends_on_time() const {
+    const PerturbationSet& p = model_.perturbations;
+    return model_.gust_on || p.any(PerturbedQuantity::machine_speed) || p.any(PerturbedQuantity::draw);
+}
+
 BandStructure OpenDrawSystem::band_structure() const {
     // Node-interleaved: phi0, then (x, y, vx, vy) of each free node, then psi_end. A free node's
     // acceleration depends on the nodes two either side (bending), i.e. 11 places in this order.

@@ -41,6 +41,8 @@ public:
     double max_step_s() const override;
     // P15 between step ends: the deepest point of the first free node's path into roll 2.
     double event_inside_step(double H, const Eigen::VectorXd& y0, const Eigen::VectorXd& y1) const override;
+    // Through the roll speeds (speed and draw perturbations) and the gust only.
+    bool depends_on_time() const override;
     BandStructure band_structure() const override;
     SecondOrderStructure second_order_structure() const override;
     // Analytic, term by term (forces/*_jacobian); leaves the frame at (t, y) and the probe as it was.
