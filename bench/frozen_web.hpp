@@ -27,6 +27,7 @@ public:
         return s_.second_order_jacobian(t, y, K, C, other);
     }
     Eigen::VectorXd state_scales(const Eigen::VectorXd& y) const override { return s_.state_scales(y); }
+    bool depends_on_time() const override { return s_.depends_on_time(); }
     OpenDrawSystem& inner() { return s_; }
 
 private:
