@@ -253,6 +253,11 @@ double OpenDrawSystem::event_inside_step(double H, const Eigen::VectorXd& y0, co
         const double u0x = H * y0[lay.vx() + i], u0y = H * y0[lay.vy() + i];
         const double u1x = H * y1[lay.vx() + i], u1y = H * y1[lay.vy() + i];
         // |h10|, |h11| <= 4/27 and h00 + h01 = 1: the path keeps within that of the chord.
+        // First without roots, with 1-norms (>= the lengths): most nodes are far from roll 2.
+        const double reach_bound = std::abs(p1x - p0x) + std::abs(p1y - p0y) +
+                                   (4.0 / 27.0) * (std::abs(u0x) + std::abs(u0y) + std::abs(u1x) + std::abs(u1y));
+        const double clear = m.r2 + reach_bound;
+        if (std::min(p0x * p0x + p0y * p0y, p1x * p1x + p1y * p1y) > clear * clear) continue;
         const double reach = std::hypot(p1x - p0x, p1y - p0y) +
                              (4.0 / 27.0) * (std::hypot(u0x, u0y) + std::hypot(u1x, u1y));
         if (std::min(std::hypot(p0x, p0y), std::hypot(p1x, p1y)) - reach > m.r2) continue;
