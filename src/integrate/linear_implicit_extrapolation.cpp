@@ -312,10 +312,10 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
                 const double s_h =
                     locate_event_on_hermite(sys, t, H, y, f0, end_, f1_, interp_, work_f_, rhs_, &slope, s_end);
                 interp_ = s_end < 1.0 ? inside_ : end_;  // where the event holds, should no refined state be kept
-                // Each state refinement finds short of the crossing becomes the start of the next
-                // step (the anchor): after the first iterate the steps left are short, and the
-                // lines they need (as many as the step control's estimate asks, at least two,
-                // at most kc) are few.
+                // Each state that the refinement finds short of the crossing becomes the start of
+                // its next step (the anchor): after the first iterate the steps left are short,
+                // and the lines they need (as many as the step control's estimate asks, at least
+                // two, at most kc) are few.
                 event_y_ = y;
                 anchor_f_ = f0;
                 double anchor_s = 0.0;
