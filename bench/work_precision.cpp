@@ -6,8 +6,9 @@
 //       peers, CVODE with its root finding on the event conditions (odeint locates no events);
 //   (c) the Fig 13 transient, 30 s at N = 40 (only with the argument "c": minutes).
 // The argument picks scenarios ("ab" by default); "40" in it skips N = 160. "r" runs (b) at
-// N = 160 with richardson_euler at steps of 1/64 and 1/96 of its stable one (about 25 min),
-// with gbs, seulex and rkc at rtol 1e-6 in the same run, for the ratio at equal accuracy.
+// N = 160 with richardson_euler at steps of 1/8, 1/12 and 1/16 of its stable one (about 10 min),
+// between the table's 1/4, which misses the target's accuracy, and 1/16, which meets it, with
+// gbs, seulex and rkc at rtol 1e-6 in the same run, for the ratio at equal accuracy.
 // Prints markdown tables and writes work_precision_<scenario>.png (error against wall time).
 #include <cairo.h>
 
@@ -469,7 +470,7 @@ int main(int argc, char** argv) {
         s.numerics.nodes = 160;
         s.time.end_s = 0.3;
         s.time.sample_interval_s = 1e-4;
-        const auto rows = scenario_events(s, 0.2, {1e-6}, 1e-11, {1.0 / 64, 1.0 / 96}, {});
+        const auto rows = scenario_events(s, 0.2, {1e-6}, 1e-11, {1.0 / 8, 1.0 / 12, 1.0 / 16}, {});
         print_table("(b) steady state with events, 0.2-0.3 s, N = 160, richardson_euler at fine steps"
                     " (reference: gbs 6 lines, rtol 1e-11)", rows);
     }

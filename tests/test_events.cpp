@@ -156,6 +156,44 @@ TEST(System, DependsOnTimeOnlyThroughSpeedDrawAndGust) {
     EXPECT_TRUE(depends(gusty));
 }
 
+// Root finding on an interpolant asks the margins alone (event_margin_at): computed from the end
+// nodes' three-node frames, they must be those of the whole derivative to the bit, or located
+// events would move. States of a settled run whose first free node is pulled off roll 1 and
+// whose last is pushed towards roll 2's centre by steps, so that every condition is seen both
+// short of and past its threshold.
+TEST(System, MarginsFromTheEndNodesEqualThoseOfTheWholeDerivative) {
+    Scene scene;
+    scene.numerics.nodes = 40;
+    scene.time.end_s = 0.02;
+    scene.adhesion.roll2_N_per_m = 40.0;  // finite: roll 2's release condition is live too
+    const Model m = make_model(scene);
+    WebState s;
+    RunOptions opts;
+    opts.final_state = &s;
+    simulate(scene, {}, opts);
+    OpenDrawSystem sys(m, s);
+    const int k = s.nodes() - 2;
+    const PackedLayout lay{k};
+    Eigen::VectorXd f, work;
+    int past[2] = {0, 0};  // states with an event pending, and without
+    for (double d : {0.0, 2e-6, 1e-5, 5e-5, 2e-4, 1e-3}) {
+        Eigen::VectorXd y = s.y;
+        const double x1 = y[lay.x()], y1 = y[lay.y()], r1 = std::hypot(x1, y1);
+        y[lay.x()] += d * x1 / r1, y[lay.y()] += d * y1 / r1;  // radially off roll 1
+        const int last = k - 1;
+        const double ex = y[lay.x() + last] - m.L, ey = y[lay.y() + last], re = std::hypot(ex, ey);
+        y[lay.x() + last] -= d * ex / re, y[lay.y() + last] -= d * ey / re;  // towards roll 2's centre
+        sys.derivative(0.02, y, f);
+        const double whole = sys.event_margin();
+        const bool whole_pending = sys.event_pending();
+        EXPECT_EQ(sys.event_margin_at(0.02, y, work), whole) << "shift " << d;
+        EXPECT_EQ(sys.event_pending(), whole_pending) << "shift " << d;
+        ++past[whole_pending ? 0 : 1];
+    }
+    EXPECT_GT(past[0], 0);
+    EXPECT_GT(past[1], 0);
+}
+
 TEST(System, ForceLoopAndStepperAllocateNothingPerStep) {
     const Scene scene;
     const Model m = make_model(scene);

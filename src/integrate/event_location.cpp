@@ -25,14 +25,12 @@ double event_in_step(OdeSystem& sys, double t, double H, const Eigen::VectorXd& 
 
 double locate_event_on_hermite(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0,
                                const Eigen::VectorXd& f0, const Eigen::VectorXd& y1, const Eigen::VectorXd& f1,
-                               Eigen::VectorXd& y_at, Eigen::VectorXd& work, long& rhs, double* margin_slope,
+                               Eigen::VectorXd& y_at, Eigen::VectorXd& work, double* margin_slope,
                                double s_end) {
     auto hermite = [&](double s) { hermite_state(s, H, y0, f0, y1, f1, y_at); };
     auto margin = [&](double s) {
         hermite(s);
-        sys.derivative(t + s * H, y_at, work);
-        ++rhs;
-        return sys.event_margin();
+        return sys.event_margin_at(t + s * H, y_at, work);
     };
     // Illinois (regula falsi halving the stale end's value) on the event margin over s in [0, s_end],
     // to 1e-12 s or 1e-6 of the step: the interpolant is no more accurate than that on the stiff

@@ -25,10 +25,11 @@ double event_in_step(OdeSystem& sys, double t, double H, const Eigen::VectorXd& 
 // Over the step from (t, y0, f0) to (t + H, y1, f1): the fraction s in (0, s_end] of the first
 // state past the crossing, which is left in y_at (the event applies there); the margin holds at
 // s_end (the step's end, or a point inside it found by OdeSystem::event_inside_step). s_end when
-// the margin is not bracketed. `work` holds derivatives; `rhs` counts the evaluations.
+// the margin is not bracketed. Evaluates margins only (OdeSystem::event_margin_at), which are not
+// counted as derivative calls; `work` is their derivative space.
 double locate_event_on_hermite(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0,
                                const Eigen::VectorXd& f0, const Eigen::VectorXd& y1, const Eigen::VectorXd& f1,
-                               Eigen::VectorXd& y_at, Eigen::VectorXd& work, long& rhs,
+                               Eigen::VectorXd& y_at, Eigen::VectorXd& work,
                                double* margin_slope = nullptr, double s_end = 1.0);
 
 // The interpolant's crossing s_guess is only as accurate as the interpolant (O(H^4)), which would

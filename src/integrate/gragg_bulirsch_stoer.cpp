@@ -213,7 +213,7 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
             if (const double s_end = event_in_step(sys, t, H, y, f0, T_[0], f1_, inside_, f_, rhs_); s_end > 0.0) {
                 // Located on the interpolant, then refined with steps of line kc itself (T_{kc,kc}).
                 double slope = 0.0;
-                const double s_h = locate_event_on_hermite(sys, t, H, y, f0, T_[0], f1_, interp_, f_, rhs_, &slope, s_end);
+                const double s_h = locate_event_on_hermite(sys, t, H, y, f0, T_[0], f1_, interp_, f_, &slope, s_end);
                 interp_ = s_end < 1.0 ? inside_ : T_[0];  // where the event holds, should no refined state be kept
                 event_y_ = y;
                 auto margin_after_step = [&](double s) {

@@ -310,7 +310,7 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
                 // (at 100 us steps it put an attach's state 1e-4 off in eps_T).
                 double slope = 0.0;
                 const double s_h =
-                    locate_event_on_hermite(sys, t, H, y, f0, end_, f1_, interp_, work_f_, rhs_, &slope, s_end);
+                    locate_event_on_hermite(sys, t, H, y, f0, end_, f1_, interp_, work_f_, &slope, s_end);
                 interp_ = s_end < 1.0 ? inside_ : end_;  // where the event holds, should no refined state be kept
                 // Each state that the refinement finds short of the crossing becomes the start of
                 // its next step (the anchor): after the first iterate the steps left are short,

@@ -36,6 +36,14 @@ public:
     virtual bool event_pending() const { return false; }
     // Continuous form of the same test for root finding: > 0 exactly when event_pending().
     virtual double event_margin() const { return -1.0; }
+    // event_margin() of the state y at t, for root finding on an interpolant. A system may
+    // evaluate only the terms its events depend on: after the call only event_pending() and
+    // event_margin() describe (t, y), and the next derivative() call must precede anything else.
+    // `work` is derivative space for systems that evaluate it whole.
+    virtual double event_margin_at(double t, const Eigen::VectorXd& y, Eigen::VectorXd& work) {
+        derivative(t, y, work);
+        return event_margin();
+    }
     // Longest step that resolves the system's events: over longer ones a margin can rise through
     // zero and fall back between two step ends. The adaptive steppers cap their steps there.
     virtual double max_step_s() const { return std::numeric_limits<double>::infinity(); }

@@ -142,7 +142,7 @@ Stepper::Result RungeKuttaChebyshev::step(OdeSystem& sys, double t, Eigen::Vecto
         err_old_ = std::max(err, 1e-10);
         if (const double s_end = event_in_step(sys, t, H, y, f0, y_new_, f1_, inside_, work_, rhs_); s_end > 0.0) {
             double slope = 0.0;
-            const double s_h = locate_event_on_hermite(sys, t, H, y, f0, y_new_, f1_, interp_, work_, rhs_, &slope, s_end);
+            const double s_h = locate_event_on_hermite(sys, t, H, y, f0, y_new_, f1_, interp_, work_, &slope, s_end);
             interp_ = s_end < 1.0 ? inside_ : y_new_;  // where the event holds, should no refined state be kept
             event_y_ = y;
             const int stages = s_;

@@ -100,6 +100,38 @@ void OpenDrawSystem::derivative(double t, const Eigen::VectorXd& y, Eigen::Vecto
     probe_events(t, y);
 }
 
+WebFrame OpenDrawSystem::sub_frame(int first, int count) const {
+    WebFrame f = frame_;
+    f.n = count;
+    f.x += first, f.y += first, f.vx += first, f.vy += first;
+    f.bond_dx += first, f.bond_dy += first, f.bond_len += first;
+    f.fx += first, f.fy += first, f.moment += first;
+    return f;
+}
+
+void OpenDrawSystem::end_node_forces(const WebFrame& f, int first) {
+    // The terms derivative() adds to an end node, in its order: Kelvin-Voigt and bending reach it
+    // through its bond and its neighbour's moment only (M_end = 0); air and contact act on free nodes.
+    const Model& m = model_;
+    std::fill_n(f.fx, f.n, 0.0);
+    std::fill_n(f.fy, f.n, 0.0);
+    compute_bond_geometry(f);
+    add_kelvin_voigt(f, bond_stiffness_.data() + first, bond_damping_.data() + first, m.a0);
+    if (m.bending || m.viscous_bending)
+        add_bending(f, kappa_num_.data() + first, viscous_bend_.data() + first, m.bending, m.viscous_bending);
+    if (m.gravity) add_gravity(f, mass_.data() + first, m.gravity_x, m.gravity_y, 0, f.n);
+}
+
+double OpenDrawSystem::event_margin_at(double t, const Eigen::VectorXd& y, Eigen::VectorXd& work) {
+    const int n = n_;
+    if (n < 6) return OdeSystem::event_margin_at(t, y, work);
+    unpack(t, y);
+    end_node_forces(sub_frame(0, 3), 0);
+    end_node_forces(sub_frame(n - 3, 3), n - 3);
+    probe_events(t, y);
+    return event_margin();
+}
+
 double OpenDrawSystem::gust_amplitude_N(double t) const {
     const Model& m = model_;
     if (!m.gust_on) return 0.0;

@@ -37,6 +37,9 @@ public:
     void derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) override;
     bool event_pending() const override { return probe_.any_event(); }
     double event_margin() const override;
+    // The margins from the forces on the end nodes alone (three-node frames at each end), equal to
+    // the bit to those of derivative(), in a tenth of its time at N = 160 (a fifth at N = 40).
+    double event_margin_at(double t, const Eigen::VectorXd& y, Eigen::VectorXd& work) override;
     // An eighth of the release interval a0 / v2 (see the definition).
     double max_step_s() const override;
     // P15 between step ends: the deepest point of the first free node's path into roll 2.
@@ -68,6 +71,10 @@ public:
 private:
     void unpack(double t, const Eigen::VectorXd& y);
     void probe_events(double t, const Eigen::VectorXd& y);
+    // The frame of nodes first .. first + count - 1, over the same buffers.
+    WebFrame sub_frame(int first, int count) const;
+    // The forces of P14's sum (bonds, bending, gravity) on the end nodes of a frame of three nodes.
+    void end_node_forces(const WebFrame& f, int first);
     // P12's amplitude at t (0 when the gust is off or outside its envelope).
     double gust_amplitude_N(double t) const;
 
