@@ -1,6 +1,6 @@
 // The banded LU of the implicit steppers (integrate/banded.cpp) against Eigen's dense LU, for the
-// web's bands (5 and 11, which have unrolled sweeps), an uneven one, and matrices smaller than
-// their band.
+// web's bands (5 and 11, whose factor, sweeps and products have unrolled interiors), an uneven
+// one, matrices just big enough for an interior, and matrices smaller than their band.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -16,7 +16,8 @@ TEST(BandMatrix, SolvesAsDenseLUDoes) {
     std::mt19937 rng(4);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (auto [n, lower, upper] : {std::tuple{236, 5, 5}, std::tuple{60, 11, 11}, std::tuple{31, 2, 3}, std::tuple{4, 5, 5},
-                                   std::tuple{9, 11, 11}, std::tuple{1, 5, 5}}) {
+                                   std::tuple{9, 11, 11}, std::tuple{1, 5, 5}, std::tuple{11, 5, 5}, std::tuple{12, 5, 5},
+                                   std::tuple{23, 11, 11}}) {
         BandMatrix A, B;
         A.resize(n, lower, upper);
         B.resize(n, lower, upper);

@@ -24,20 +24,75 @@ void BandMatrix::assign_identity_minus(double a, const BandMatrix& A, double b, 
     for (int i = 0; i < n_; ++i) at(i, i) += 1.0;
 }
 
-void BandMatrix::multiply_add(double alpha, const double* x, double* y) const {
-    for (int i = 0; i < n_; ++i) {
-        const double* ri = &a_[static_cast<std::size_t>(i) * w_ + ml_];
+namespace {
+
+// y += alpha A x over rows first .. last - 1 of a band known at compile time (the web's 5 and 11),
+// whose rows all have their full reach: the loop bounds are constants, the sums in the same order.
+template <int ML, int MU>
+void multiply_band_rows(const double* a, double alpha, const double* x, double* y, int first, int last) {
+    constexpr int w = ML + MU + 1;
+    for (int i = first; i < last; ++i) {
+        const double* ri = a + static_cast<std::size_t>(i) * w + ML;
         double s = 0.0;
-        for (int d = -std::min(i, ml_); d <= std::min(n_ - 1 - i, mu_); ++d) s += ri[d] * x[i + d];
+        for (int d = -ML; d <= MU; ++d) s += ri[d] * x[i + d];
         y[i] += alpha * s;
     }
 }
+
+}  // namespace
+
+void BandMatrix::multiply_add(double alpha, const double* x, double* y) const {
+    auto rows = [&](int first, int last) {
+        for (int i = first; i < last; ++i) {
+            const double* ri = &a_[static_cast<std::size_t>(i) * w_ + ml_];
+            double s = 0.0;
+            for (int d = -std::min(i, ml_); d <= std::min(n_ - 1 - i, mu_); ++d) s += ri[d] * x[i + d];
+            y[i] += alpha * s;
+        }
+    };
+    const int inner_first = std::min(ml_, n_), inner_last = std::max(inner_first, n_ - mu_);
+    if ((ml_ == 5 && mu_ == 5) || (ml_ == 11 && mu_ == 11)) {
+        rows(0, inner_first);
+        if (ml_ == 5) multiply_band_rows<5, 5>(a_.data(), alpha, x, y, inner_first, inner_last);
+        else multiply_band_rows<11, 11>(a_.data(), alpha, x, y, inner_first, inner_last);
+        rows(inner_last, n_);
+        return;
+    }
+    rows(0, n_);
+}
+
+namespace {
+
+// Elimination step k of factor(): row k's pivot checked against its size, then the rows below.
+// With ML, MU > 0 known at compile time (the web's 5 and 11) for the steps where the band's
+// reach is whole; the same operations in the same order as the general step.
+template <int ML, int MU>
+bool eliminate_full(double* a, double* inv_pivot, int k) {
+    constexpr int w = ML + MU + 1;
+    double* rk = a + static_cast<std::size_t>(k) * w + ML;
+    const double pivot = rk[0];
+    double row = 0.0;
+    for (int d = -ML; d <= MU; ++d) row = std::max(row, std::abs(rk[d]));
+    if (!(std::abs(pivot) > 1e-12 * row)) return false;
+    const double inv = 1.0 / pivot;
+    inv_pivot[k] = inv;
+    for (int i = k + 1; i <= k + ML; ++i) {
+        double* ri = a + static_cast<std::size_t>(i) * w + ML + (k - i);
+        const double l = ri[0] * inv;
+        ri[0] = l;
+        if (l == 0.0) continue;
+        for (int d = 1; d <= MU; ++d) ri[d] -= l * rk[d];
+    }
+    return true;
+}
+
+}  // namespace
 
 bool BandMatrix::factor() {
     // Row i keeps A(i, j) at a_[i * w + j - i + ml]: moving one row down and one column right
     // is the same offset, so the elimination runs on contiguous slices.
     inv_pivot_.resize(n_);
-    for (int k = 0; k < n_; ++k) {
+    auto eliminate = [&](int k) {
         double* rk = &a_[static_cast<std::size_t>(k) * w_ + ml_];  // rk[d] = A(k, k + d)
         const double pivot = rk[0];
         double row = 0.0;
@@ -53,6 +108,17 @@ bool BandMatrix::factor() {
             if (l == 0.0) continue;
             for (int d = 1; d <= span; ++d) ri[d] -= l * rk[d];
         }
+        return true;
+    };
+    // Steps ml .. n - 1 - max(ml, mu) see the whole band: row k reaches ml left and mu right, and
+    // ml rows lie below it.
+    const int inner_first = std::min(ml_, n_), inner_last = std::max(inner_first, n_ - std::max(ml_, mu_));
+    const bool fixed = (ml_ == 5 && mu_ == 5) || (ml_ == 11 && mu_ == 11);
+    for (int k = 0; k < n_; ++k) {
+        const bool ok = !fixed || k < inner_first || k >= inner_last ? eliminate(k)
+                        : ml_ == 5 ? eliminate_full<5, 5>(a_.data(), inv_pivot_.data(), k)
+                                   : eliminate_full<11, 11>(a_.data(), inv_pivot_.data(), k);
+        if (!ok) return false;
     }
     return true;
 }
