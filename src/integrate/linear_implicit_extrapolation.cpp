@@ -103,7 +103,8 @@ bool LinearImplicitExtrapolation::line(OdeSystem& sys, double t, const Eigen::Ve
         // (I - h J) (y_{m+1} - y_m) = h f(t_m, y_m) + h^2 df/dt: the linearly implicit Euler of
         // the system with time as a state, which keeps the extrapolation's error expansion
         // for time-dependent inputs (a W-method would lose it on stiff components).
-        delta_ = h * (*f) + (h * h) * f_t_;
+        if (time_dependent_) delta_ = h * (*f) + (h * h) * f_t_;
+        else delta_ = h * (*f);
         solve_step(h, delta_);
         out += delta_;
     }
@@ -230,13 +231,12 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
     // df/dt by a forward difference over a step-relative interval, every step of a system with
     // inputs in time (one call): the time column of the augmented system's Jacobian, exact at
     // (t, y) even when J is reused, so the h^2 f_t term follows fast inputs as before.
-    if (sys.depends_on_time()) {
+    time_dependent_ = sys.depends_on_time();
+    if (time_dependent_) {
         const double dt_probe = 1e-7 * std::max(h_next_, 1e-12) + 1e-15;
         sys.derivative(t + dt_probe, y, f_t_);
         ++rhs_;
         f_t_ = (f_t_ - f0) / dt_probe;
-    } else {
-        f_t_.setZero(y.size());
     }
 
     bool rejected = false;

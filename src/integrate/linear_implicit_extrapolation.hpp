@@ -59,6 +59,7 @@ private:
     double h_next_;
     double last_step_s_ = 0.0;  // H of the last accepted step (before any cut at an event)
     bool first_ = true;
+    bool time_dependent_ = true;  // the system's, this step: f_t_ holds df/dt (else it is not used)
     long rhs_ = 0, jacobians_ = 0, rejected_ = 0;
     std::vector<double> work_;  // A_j: cost of lines 1..j in derivative calls (linear algebra included)
     std::vector<double> hh_, w_;
