@@ -1,8 +1,9 @@
 // The refinement of an event's crossing with accurate steps (integrate/event_location.cpp), on
-// margins given as functions of s, and its "no event" verdict inside a step.
+// margins given as functions of s, its "no event" verdict inside a step, and a failed step.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "integrate/event_location.hpp"
 
@@ -54,4 +55,16 @@ TEST(EventRefinement, AnInsideEventThatNoAccurateStepConfirmsIsNone) {
     EXPECT_FALSE(r.holds);
     EXPECT_EQ(r.s, 1.0);
     EXPECT_EQ(kept_s, 1.0);
+}
+
+// A refinement step that fails (its margin NaN: a singular matrix or a non-finite state) gives
+// no event state: the refinement throws, and the run ends as a numerical failure.
+TEST(EventRefinement, AFailedStepEndsTheRunInsteadOfGivingAnEventState) {
+    const double H = 1e-5;
+    int kept = 0;
+    auto fails_past = [](double s) { return s > 0.45 ? std::nan("") : s - 0.5; };
+    EXPECT_THROW(refine_event_by_steps(H, 0.5, 1.0, fails_past, [&] { ++kept; }), std::runtime_error);
+    auto fails_at_end = [](double s) { return s >= 1.0 ? std::nan("") : -1.0; };
+    EXPECT_THROW(refine_event_by_steps(H, 0.4, 1.0, fails_at_end, [&] { ++kept; }, 0.5), std::runtime_error);
+    EXPECT_EQ(kept, 0);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace opendraw {
 
@@ -68,6 +69,8 @@ RefinedEvent refine_event_by_steps(double H, double s_guess, double slope,
     double s = std::clamp(s_guess, s_tol, s_end), s_prev = 0.0, g_prev = 0.0;
     for (int it = 0; it < 8; ++it) {
         const double g = margin_after_step(s);
+        // Never an event state from a failed step: the run ends as a numerical failure instead.
+        if (std::isnan(g)) throw std::runtime_error("event location: an accurate step to the crossing failed (a singular matrix or a non-finite state)");
         if (g > 0.0) {
             b = s;
             keep();
@@ -93,7 +96,9 @@ RefinedEvent refine_event_by_steps(double H, double s_guess, double slope,
     if (s_end >= 1.0) return {s_end, true};
     // A point inside the step that held on the interpolant only: accurate steps see no event
     // there, so the whole step is taken (its end, stepped to afresh, decides).
-    const bool holds = margin_after_step(1.0) > 0.0;
+    const double g_end = margin_after_step(1.0);
+    if (std::isnan(g_end)) throw std::runtime_error("event location: an accurate step over the whole step failed");
+    const bool holds = g_end > 0.0;
     keep();
     return {1.0, holds};
 }

@@ -40,7 +40,8 @@ double locate_event_on_hermite(OdeSystem& sys, double t, double H, const Eigen::
 // crossing. Starts from the interpolant's slope of the margin (per unit s) and returns the final
 // s with holds = true, or s_end when no state past the crossing closer than s_end was found
 // (nothing kept then). When s_end < 1 came from the interpolant and no accurate step confirms
-// it, there is no event: the whole step is taken and kept, {1, false}.
+// it, there is no event: the whole step is taken and kept, {1, false}. margin_after_step returns
+// NaN for a step that failed; that throws std::runtime_error (a numerical failure of the run).
 struct RefinedEvent {
     double s;
     bool holds;

@@ -217,7 +217,8 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
                 interp_ = s_end < 1.0 ? inside_ : T_[0];  // where the event holds, should no refined state be kept
                 event_y_ = y;
                 auto margin_after_step = [&](double s) {
-                    for (int j = 1; j <= kc; ++j) line(sys, t, event_y_, f0, s * H, j);
+                    for (int j = 1; j <= kc; ++j)
+                        if (!line(sys, t, event_y_, f0, s * H, j)) return std::numeric_limits<double>::quiet_NaN();
                     sys.derivative(t + s * H, T_[0], f_);
                     ++rhs_;
                     return sys.event_margin();

@@ -321,7 +321,8 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
                 double anchor_s = 0.0;
                 auto margin_after_step = [&](double s) {
                     for (int j = 1; j <= kc; ++j) {
-                        line(sys, t + anchor_s * H, event_y_, anchor_f_, (s - anchor_s) * H, j);
+                        if (!line(sys, t + anchor_s * H, event_y_, anchor_f_, (s - anchor_s) * H, j))
+                            return std::numeric_limits<double>::quiet_NaN();
                         if (j >= 2 && scaled_difference() <= 1.0) break;
                     }
                     end_ = event_y_ + T_[0];

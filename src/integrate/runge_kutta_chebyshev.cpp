@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -148,6 +149,7 @@ Stepper::Result RungeKuttaChebyshev::step(OdeSystem& sys, double t, Eigen::Vecto
             const int stages = s_;
             auto margin_after_step = [&](double frac) {
                 advance(sys, t, event_y_, f0, frac * H, stages);
+                if (!y_new_.allFinite()) return std::numeric_limits<double>::quiet_NaN();
                 sys.derivative(t + frac * H, y_new_, work_);
                 ++rhs_;
                 return sys.event_margin();
