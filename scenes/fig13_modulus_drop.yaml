@@ -15,7 +15,7 @@ perturbations:
     factor: 0.85
 numerics:
   # The paper's scheme (Sec 2.1). Every figure's acceptance numbers (README, "The paper's
-  # figures") were measured with it; the default, gbs, is more accurate, and under it the 4 s
+  # figures") were measured with it; the adaptive integrators are more accurate, and under gbs the 4 s
   # drop of Fig 13 is slower to return (README, "Where the model ... differs").
   integrator: richardson_euler
 time:
