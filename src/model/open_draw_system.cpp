@@ -66,14 +66,9 @@ void OpenDrawSystem::derivative(double t, const Eigen::VectorXd& y, Eigen::Vecto
     const Model& m = model_;
     const int n = n_, k = n - 2;
     unpack(t, y);
-    std::fill_n(fx_.data(), n, 0.0);
-    std::fill_n(fy_.data(), n, 0.0);
-
-    compute_bond_geometry(frame_);
-    add_kelvin_voigt(frame_, bond_stiffness_.data(), bond_damping_.data(), m.a0);
-    if (m.bending || m.viscous_bending)
-        add_bending(frame_, kappa_num_.data(), viscous_bend_.data(), m.bending, m.viscous_bending);
-    if (m.gravity) add_gravity(frame_, mass_.data(), m.gravity_x, m.gravity_y, 0, n);
+    add_chain_forces(frame_, 0);
+    // The terms below act on free nodes only, so the end nodes' forces (P14) are complete here:
+    // event_margin_at() relies on it.
     const double v2 = m.v2_at(t);
     if (m.air_friction) add_air_friction(frame_, m.air_friction_N_per_m_per_speed * v2);
     if (const double amplitude = gust_amplitude_N(t); amplitude != 0.0) {
@@ -109,9 +104,7 @@ WebFrame OpenDrawSystem::sub_frame(int first, int count) const {
     return f;
 }
 
-void OpenDrawSystem::end_node_forces(const WebFrame& f, int first) {
-    // The terms derivative() adds to an end node, in its order: Kelvin-Voigt and bending reach it
-    // through its bond and its neighbour's moment only (M_end = 0); air and contact act on free nodes.
+void OpenDrawSystem::add_chain_forces(const WebFrame& f, int first) {
     const Model& m = model_;
     std::fill_n(f.fx, f.n, 0.0);
     std::fill_n(f.fy, f.n, 0.0);
@@ -126,8 +119,10 @@ double OpenDrawSystem::event_margin_at(double t, const Eigen::VectorXd& y, Eigen
     const int n = n_;
     if (n < 6) return OdeSystem::event_margin_at(t, y, work);
     unpack(t, y);
-    end_node_forces(sub_frame(0, 3), 0);
-    end_node_forces(sub_frame(n - 3, 3), n - 3);
+    // Kelvin-Voigt and bending reach an end node through its bond and its neighbour's moment only
+    // (M_end = 0): a three-node frame gives it the forces of the whole web.
+    add_chain_forces(sub_frame(0, 3), 0);
+    add_chain_forces(sub_frame(n - 3, 3), n - 3);
     probe_events(t, y);
     return event_margin();
 }

@@ -73,8 +73,9 @@ private:
     void probe_events(double t, const Eigen::VectorXd& y);
     // The frame of nodes first .. first + count - 1, over the same buffers.
     WebFrame sub_frame(int first, int count) const;
-    // The forces of P14's sum (bonds, bending, gravity) on the end nodes of a frame of three nodes.
-    void end_node_forces(const WebFrame& f, int first);
+    // A frame's forces (nodes first .. first + f.n - 1) zeroed, then its bond geometry and the
+    // terms that act on the end nodes too: Kelvin-Voigt, bending, gravity (P14's sum).
+    void add_chain_forces(const WebFrame& f, int first);
     // P12's amplitude at t (0 when the gust is off or outside its envelope).
     double gust_amplitude_N(double t) const;
 
