@@ -117,7 +117,7 @@ void OpenDrawSystem::add_chain_forces(const WebFrame& f, int first) {
 
 double OpenDrawSystem::event_margin_at(double t, const Eigen::VectorXd& y, Eigen::VectorXd& work) {
     const int n = n_;
-    if (n < 6) return OdeSystem::event_margin_at(t, y, work);
+    if (n < 6) return OdeSystem::event_margin_at(t, y, work);  // the two end frames would overlap
     unpack(t, y);
     // Kelvin-Voigt and bending reach an end node through its bond and its neighbour's moment only
     // (M_end = 0): a three-node frame gives it the forces of the whole web.
