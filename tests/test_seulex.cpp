@@ -76,10 +76,6 @@ ReuseRun run_to(OdeSystem& sys, double rtol, double t_end, Eigen::VectorXd y,
 
 }  // namespace
 
-// The Jacobians of these problems do not change along the solution, so a reused one is exact. At
-// rtol 1e-6 and below the stepper must keep it for several steps (at 1e-4 the steps run near the
-// renewal threshold of the error model and it need not), and at every tolerance the error must
-// still meet it, in the full banded form and in the reduced second-order form.
 // Issue 4, deliverable 3, as for gbs: the crossing at the method's accuracy. The refinement steps
 // on from the last accurate state short of the crossing with as few lines as its estimate allows
 // (two, mostly), so this also checks that those short steps keep the accuracy.
@@ -90,6 +86,10 @@ TEST(Seulex, LocatesAnEventAtTheMethodsAccuracy) {
     }
 }
 
+// The Jacobians of these problems do not change along the solution, so a reused one is exact. At
+// rtol 1e-6 and below the stepper must keep it for several steps (at 1e-4 the steps run near the
+// renewal threshold of the error model and it need not), and at every tolerance the error must
+// still meet it, in the full banded form and in the reduced second-order form.
 TEST(Seulex, ReusesItsJacobianAcrossStepsAndStillMeetsItsTolerance) {
     for (double rtol : {1e-4, 1e-6, 1e-8}) {
         ProtheroRobinson pr(1e6);
