@@ -54,12 +54,17 @@ void print_table(const std::string& title, const std::vector<Row>& rows) {
     std::printf("\n### %s\n\n| method | tolerance / step | wall s | RHS | Jacobians | steps | max err eps_T | max err phi1 (deg) | err positions (m) |%s\n"
                 "| --- | --- | --- | --- | --- | --- | --- | --- | --- |%s\n", title.c_str(),
                 windows ? " window-mean err eps_T |" : "", windows ? " --- |" : "");
+    // Errors in scientific notation: positions are ~1e-9 m and phi1 ~1e-6 deg at tight tolerances.
+    auto error = [](double e) {
+        char text[16] = "-";
+        if (e >= 0) std::snprintf(text, sizeof text, "%.2e", e);
+        return std::string(text);
+    };
     for (const Row& r : rows) {
         char window[32] = "";
         if (windows) std::snprintf(window, sizeof window, " %.2e |", r.err_window_eps);
         std::printf("| %s | %.0e | %.3f | %ld | %ld | %ld | %.2e | %s | %s |%s%s\n", r.method.c_str(), r.tol, r.wall_s, r.rhs,
-                    r.jac, r.steps, r.err_eps, r.err_phi_deg < 0 ? "-" : (std::to_string(r.err_phi_deg)).c_str(),
-                    r.err_pos_m < 0 ? "-" : (std::to_string(r.err_pos_m)).c_str(), window,
+                    r.jac, r.steps, r.err_eps, error(r.err_phi_deg).c_str(), error(r.err_pos_m).c_str(), window,
                     r.note.empty() ? "" : (" " + r.note).c_str());
     }
     std::fflush(stdout);
