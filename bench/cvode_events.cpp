@@ -70,8 +70,9 @@ EventPeerRun run_cvode_with_events(const Scene& scene, const WebState& start, do
             // Apply what holds at t (attach before release, cascades as simulate() does them).
             bool changed = false;
             for (int k = 0; k < 8 && sys.probe().any_event(); ++k) {
-                const long releases_before = state.releases;
+                const long releases_before = state.releases, attachments_before = state.attachments;
                 if (!sys.apply_events(t)) break;
+                if (state.attachments != attachments_before) run.attach_t_s.push_back(t);  // as simulate() reports them
                 changed = true;
                 sys.derivative(t, state.y, f);
                 ++run.rhs;

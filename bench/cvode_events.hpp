@@ -14,6 +14,7 @@ namespace opendraw::bench {
 struct EventPeerRun {
     std::vector<double> eps_T;     // at the run's sample instants, as simulate() samples them
     std::vector<double> phi1_deg;  // at each release from roll 1
+    std::vector<double> attach_t_s;  // at each attach to roll 2
     WebState final_state;
     long rhs = 0, jacobians = 0, steps = 0;  // rhs includes the root functions' and the loop's derivative calls
     long events = 0;       // event instants applied (each restarts CVODE)

@@ -47,13 +47,16 @@ struct Row {
     double err_eps, err_phi_deg, err_pos_m;
     std::string note;
     double err_window_eps = -1;  // (c): max over 1 s windows of |mean eps_T - the reference's|
+    double err_attach_s = -1;    // (b): max |attach time - the reference's|, attach by attach
 };
 
 void print_table(const std::string& title, const std::vector<Row>& rows) {
     const bool windows = std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.err_window_eps >= 0; });
-    std::printf("\n### %s\n\n| method | tolerance / step | wall s | RHS | Jacobians | steps | max err eps_T | max err phi1 (deg) | err positions (m) |%s\n"
-                "| --- | --- | --- | --- | --- | --- | --- | --- | --- |%s\n", title.c_str(),
-                windows ? " window-mean err eps_T |" : "", windows ? " --- |" : "");
+    const bool attaches = std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.err_attach_s >= 0; });
+    std::printf("\n### %s\n\n| method | tolerance / step | wall s | RHS | Jacobians | steps | max err eps_T | max err phi1 (deg) | err positions (m) |%s%s\n"
+                "| --- | --- | --- | --- | --- | --- | --- | --- | --- |%s%s\n", title.c_str(),
+                windows ? " window-mean err eps_T |" : "", attaches ? " max err attach t (s) |" : "",
+                windows ? " --- |" : "", attaches ? " --- |" : "");
     // Errors in scientific notation: positions are ~1e-9 m and phi1 ~1e-6 deg at tight tolerances.
     auto error = [](double e) {
         char text[16] = "-";
@@ -61,10 +64,9 @@ void print_table(const std::string& title, const std::vector<Row>& rows) {
         return std::string(text);
     };
     for (const Row& r : rows) {
-        char window[32] = "";
-        if (windows) std::snprintf(window, sizeof window, " %.2e |", r.err_window_eps);
+        const std::string extra = (windows ? " " + error(r.err_window_eps) + " |" : "") + (attaches ? " " + error(r.err_attach_s) + " |" : "");
         std::printf("| %s | %.0e | %.3f | %ld | %ld | %ld | %.2e | %s | %s |%s%s\n", r.method.c_str(), r.tol, r.wall_s, r.rhs,
-                    r.jac, r.steps, r.err_eps, error(r.err_phi_deg).c_str(), error(r.err_pos_m).c_str(), window,
+                    r.jac, r.steps, r.err_eps, error(r.err_phi_deg).c_str(), error(r.err_pos_m).c_str(), extra.c_str(),
                     r.note.empty() ? "" : (" " + r.note).c_str());
     }
     std::fflush(stdout);
@@ -274,7 +276,9 @@ std::vector<Row> scenario_a(int nodes) {
 struct Record final : Observer {
     std::vector<double> eps;
     std::vector<double> phi1;
+    std::vector<double> attach_t;
     void on_sample(const Snapshot& s) override { eps.push_back(s.eps_T); }
+    void on_attach(double t) override { attach_t.push_back(t); }
     void on_release(double, double phi1_rad) override { phi1.push_back(phi1_rad * 180.0 / M_PI); }
 };
 
@@ -303,6 +307,16 @@ Row compare(const std::string& method, double tol, const FullRun& run, const Ful
     for (std::size_t i = 0; i < n; ++i) row.err_phi_deg = std::max(row.err_phi_deg, std::abs(run.rec.phi1[i] - ref.rec.phi1[i]));
     if (run.rec.phi1.size() != ref.rec.phi1.size())
         row.note = "releases " + std::to_string(run.rec.phi1.size()) + " vs " + std::to_string(ref.rec.phi1.size());
+    // Attach by attach while the sequences agree in length; a sample between a run's attach time
+    // and the reference's sees eps_T's whole jump there (see scenario_events).
+    if (run.rec.attach_t.size() == ref.rec.attach_t.size()) {
+        row.err_attach_s = 0;
+        for (std::size_t i = 0; i < ref.rec.attach_t.size(); ++i)
+            row.err_attach_s = std::max(row.err_attach_s, std::abs(run.rec.attach_t[i] - ref.rec.attach_t[i]));
+    } else {
+        row.note += (row.note.empty() ? "" : "; ") + ("attaches " + std::to_string(run.rec.attach_t.size()) + " vs " +
+                                                      std::to_string(ref.rec.attach_t.size()));
+    }
     if (run.final_state.nodes() == ref.final_state.nodes()) {
         const int k = ref.final_state.nodes() - 2;
         double e = 0;
@@ -338,6 +352,16 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
     s.numerics.stages = 12;
     s.numerics.rtol = 10 * ref_rtol;
     rows.push_back(compare("reference check: seulex k<=12", s.numerics.rtol, full_run(s, &start), ref));
+    // eps_T jumps at every attach (the last bond changes): a run whose attach time is off by more
+    // than the attach's distance to the nearest sample instant can see the whole jump there.
+    double closest = 1e300;
+    for (double ta : ref.rec.attach_t) {
+        const double k = std::round((ta - t_start) / scene.time.sample_interval_s);
+        closest = std::min(closest, std::abs(ta - (t_start + k * scene.time.sample_interval_s)));
+    }
+    char closest_note[96];
+    std::snprintf(closest_note, sizeof closest_note, "the reference's closest attach to a sample instant: %.2e s", closest);
+    rows.back().note += (rows.back().note.empty() ? "" : "; ") + std::string(closest_note);
     s.numerics.stages = 0;
     for (double factor : re_step_factors) {
         Scene r = scene;
@@ -372,6 +396,7 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
         FullRun run;
         run.rec.eps = pr.eps_T;
         run.rec.phi1 = pr.phi1_deg;
+        run.rec.attach_t = pr.attach_t_s;
         run.final_state = pr.final_state;
         run.result.wall_s = pr.wall_s;
         run.result.rhs_evaluations = pr.rhs;
@@ -419,6 +444,7 @@ std::vector<Row> scenario_c() {
     std::vector<Row> rows;
     auto add = [&](const std::string& name, double tol, const FullRun& run) {
         Row row = compare(name, tol, run, ref);
+        row.err_attach_s = -1;  // over 30 s the attach sequences differ (P15's history dependence)
         row.err_window_eps = window_error(run, ref);
         if (run.result.status != "transient" && run.result.status != "steady") row.note += " status " + run.result.status;
         rows.push_back(row);
