@@ -65,7 +65,7 @@ void print_table(const std::string& title, const std::vector<Row>& rows) {
     };
     for (const Row& r : rows) {
         const std::string extra = (windows ? " " + error(r.err_window_eps) + " |" : "") + (attaches ? " " + error(r.err_attach_s) + " |" : "");
-        std::printf("| %s | %.0e | %.3f | %ld | %ld | %ld | %.2e | %s | %s |%s%s\n", r.method.c_str(), r.tol, r.wall_s, r.rhs,
+        std::printf("| %s | %.3g | %.3f | %ld | %ld | %ld | %.2e | %s | %s |%s%s\n", r.method.c_str(), r.tol, r.wall_s, r.rhs,
                     r.jac, r.steps, r.err_eps, error(r.err_phi_deg).c_str(), error(r.err_pos_m).c_str(), extra.c_str(),
                     r.note.empty() ? "" : (" " + r.note).c_str());
     }
