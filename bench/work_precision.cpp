@@ -199,9 +199,12 @@ std::vector<Row> scenario_a(int nodes) {
         for (std::size_t i = 0; i < states.size(); ++i)
             row.err_eps = std::max(row.err_eps, std::abs(eps_T_of(*web->system, t_out[i], states[i]) -
                                                          eps_T_of(*web->system, t_out[i], ref.states[i])));
-        const int k = nodes - 2;
+        // The settled web's free nodes (fewer than the scene's count: its span is shorter), whose
+        // x and y lead the packed state.
+        const PackedLayout lay = web->state.layout();
         double e = 0;
-        for (int i = 0; i < 2 * k; ++i) e = std::max(e, std::abs(states.back()[2 + i] - ref.states.back()[2 + i]));
+        for (int i = 0; i < 2 * lay.free_nodes; ++i)
+            e = std::max(e, std::abs(states.back()[lay.x() + i] - ref.states.back()[lay.x() + i]));
         row.err_pos_m = e;
         row.err_phi_deg = -1;
     };
