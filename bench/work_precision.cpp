@@ -8,7 +8,8 @@
 // The argument picks scenarios ("ab" by default); "40" in it skips N = 160. "r" runs (b) at
 // N = 160 with richardson_euler at steps of 1/8, 1/12 and 1/16 of its stable one (about 10 min),
 // between the table's 1/4, which misses the target's accuracy, and 1/16, which meets it, with
-// gbs, seulex and rkc at rtol 1e-6 in the same run, for the ratio at equal accuracy.
+// gbs, seulex and rkc at rtol 1e-6 in the same run, for the ratio at equal accuracy. "f" runs it
+// at 1e-9 s (about 30 min), where its attach times are all within 2.3e-8 s of the reference's.
 // Prints markdown tables and writes work_precision_<scenario>.png (error against wall time).
 #include <cairo.h>
 
@@ -506,6 +507,19 @@ int main(int argc, char** argv) {
         s.time.sample_interval_s = 1e-4;
         const auto rows = scenario_events(s, 0.2, {1e-6}, 1e-11, {1.0 / 8, 1.0 / 12, 1.0 / 16}, {});
         print_table("(b) steady state with events, 0.2-0.3 s, N = 160, richardson_euler at fine steps"
+                    " (reference: gbs 6 lines, rtol 1e-11)", rows);
+    }
+    if (which.find('f') != std::string::npos) {
+        // richardson_euler where its attach times all lie within the reference's closest
+        // attach-to-sample distance (2.3e-8 s), so that no sample's error turns on which side of
+        // an attach it falls: 1e-9 s (about 30 min), beside seulex at rtol 1e-8.
+        Scene s;
+        s.name = "wp_b";
+        s.numerics.nodes = 160;
+        s.time.end_s = 0.3;
+        s.time.sample_interval_s = 1e-4;
+        const auto rows = scenario_events(s, 0.2, {1e-8}, 1e-11, {1e-9 / auto_macro_step(s)}, {});
+        print_table("(b) steady state with events, 0.2-0.3 s, N = 160, richardson_euler at 1e-9 s"
                     " (reference: gbs 6 lines, rtol 1e-11)", rows);
     }
     if (which.find('c') != std::string::npos) {
