@@ -78,7 +78,10 @@ if(OPENDRAW_STRESS_TESTS)
   gtest_discover_tests(opendraw_stress_tests PROPERTIES LABELS stress COST 5000 DISCOVERY_TIMEOUT 60)
 endif()
 
-set(OPENDRAW_BENCHES bench_render_pipeline bench_work_precision)
+set(OPENDRAW_BENCHES bench_render_pipeline bench_work_precision bench_stability)
+# The stability report beside the stress label: the grid's runs as tables (README, "Numerical stability").
+add_executable(bench_stability EXCLUDE_FROM_ALL bench/stability.cpp)
+target_link_libraries(bench_stability PRIVATE opendraw_core)
 add_executable(bench_work_precision EXCLUDE_FROM_ALL bench/work_precision.cpp)
 target_include_directories(bench_work_precision PRIVATE ${CMAKE_SOURCE_DIR}/bench)
 target_link_libraries(bench_work_precision PRIVATE opendraw_core)
