@@ -45,6 +45,24 @@ TEST(EventRefinement, ConvergesOnASmoothMarginFromAPoorGuess) {
     EXPECT_LT(r.s - root, 2.0 * s_tol);
 }
 
+// A crossing where the margin is flat (here a triple root, as where a node's path meets roll 2
+// almost tangentially): the secant converges only linearly there. The loop must still end at
+// the crossing, not wherever an iteration cap leaves the bracket: on (b) at N = 160 a cap of 8
+// left about 0.3 % of the events up to 1.8 us late (the earliest state past the crossing found
+// so far), which the attach sequence then carried on (eps_T 4e-6 off at rtol 1e-7).
+TEST(EventRefinement, ConvergesOnAFlatCrossing) {
+    const double H = 1e-5, root = 0.61803398875;
+    auto g = [&](double s) { return 1e6 * std::pow(s - root, 3); };
+    double kept_s = -1.0, last_s = -1.0;
+    int calls = 0;
+    const RefinedEvent r = refine_event_by_steps(
+        H, 0.9, 1.0, [&](double s) { return ++calls, last_s = s, g(s); }, [&] { kept_s = last_s; });
+    EXPECT_TRUE(r.holds);
+    EXPECT_EQ(r.s, kept_s);
+    EXPECT_GT(g(r.s), 0.0);
+    EXPECT_LT(r.s - root, 1e-6) << calls << " margin evaluations";  // 10 ps of the 10 us step
+}
+
 // A point inside the step where the interpolant held the event (s_end < 1), and accurate steps
 // never do: there is no event; the whole step is taken, its end stepped to and kept.
 TEST(EventRefinement, AnInsideEventThatNoAccurateStepConfirmsIsNone) {

@@ -67,7 +67,11 @@ RefinedEvent refine_event_by_steps(double H, double s_guess, double slope,
     double a = 0.0, b = s_end;  // the margin is <= 0 at a and > 0 at b
     bool kept = false;
     double s = std::clamp(s_guess, s_tol, s_end), s_prev = 0.0, g_prev = 0.0;
-    for (int it = 0; it < 8; ++it) {
+    // Most crossings take 1-4 iterations; a flat one (a near-tangential touch) converges only
+    // linearly and took up to 32 on (b) at N = 160. The cap is a guard, not a tolerance: 8 left
+    // 0.3 % of the events there up to 1.8 us late.
+    constexpr int kMaxIterations = 60;
+    for (int it = 0; it < kMaxIterations; ++it) {
         const double g = margin_after_step(s);
         // Never an event state from a failed step: the run ends as a numerical failure instead.
         if (std::isnan(g)) throw std::runtime_error("event location: an accurate step to the crossing failed (a singular matrix or a non-finite state)");
