@@ -9,7 +9,8 @@
 // N = 160 with richardson_euler at steps of 1/8, 1/12 and 1/16 of its stable one (about 10 min),
 // between the table's 1/4, which misses the target's accuracy, and 1/16, which meets it, with
 // gbs, seulex and rkc at rtol 1e-6 in the same run, for the ratio at equal accuracy. "f" runs it
-// at 1e-9 s (about 30 min), where its attach times are all within 2.3e-8 s of the reference's.
+// at 1e-9 s (about 30 min), where its attach times all lie closer to the reference's than the
+// reference's nearest attach to a sample instant (1.9e-8 s).
 // Prints markdown tables and writes work_precision_<scenario>.png (error against wall time).
 #include <cairo.h>
 
@@ -511,7 +512,7 @@ int main(int argc, char** argv) {
     }
     if (which.find('f') != std::string::npos) {
         // richardson_euler where its attach times all lie within the reference's closest
-        // attach-to-sample distance (2.3e-8 s), so that no sample's error turns on which side of
+        // attach-to-sample distance (1.9e-8 s), so that no sample's error turns on which side of
         // an attach it falls: 1e-9 s (about 30 min), beside seulex at rtol 1e-8.
         Scene s;
         s.name = "wp_b";
