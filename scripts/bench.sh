@@ -3,7 +3,7 @@
 # build-bench/ with the library peers, and runs them. Tables go to stdout, plots to bench-results/.
 #   bash scripts/bench.sh            # render pipeline + work-precision (a) and (b)
 #   bash scripts/bench.sh abc        # ... and scenario (c), the 30 s transient (minutes)
-#   bash scripts/bench.sh s          # the numerical stability report alone (about 10 minutes)
+#   bash scripts/bench.sh s          # the numerical stability report alone (about 11 minutes)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh --bench
