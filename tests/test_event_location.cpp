@@ -63,6 +63,34 @@ TEST(EventRefinement, ConvergesOnAFlatCrossing) {
     EXPECT_LT(r.s - root, 1e-6) << calls << " margin evaluations";  // 10 ps of the 10 us step
 }
 
+// With a margin tolerance the loop ends at the first state past the crossing whose margin is
+// within it, aimed half the tolerance past the zero. From a guess short of the crossing (1e-4 of
+// the step, the slope 5 % off) it needs no more iterates than resolving the time to 1e-13 s; from
+// a guess just past it (2e-8 of the step, the interpolant's typical error) it keeps the first,
+// where the time criterion steps on. The state handed back always holds the event.
+TEST(EventRefinement, AMarginToleranceEndsAtTheFirstStateWithinIt) {
+    const double H = 1e-5, root = 0.61803398875, margin_tol = 1e-7;
+    auto g = [&](double s) { return std::exp(3.0 * (s - root)) - 1.0; };
+    auto run = [&](double guess, double slope, double tol, int& calls) {
+        double kept_s = -1.0, last_s = -1.0;
+        calls = 0;
+        const RefinedEvent r = refine_event_by_steps(
+            H, guess, slope, [&](double s) { return ++calls, last_s = s, g(s); }, [&] { kept_s = last_s; }, 1.0, tol);
+        EXPECT_TRUE(r.holds);
+        EXPECT_EQ(r.s, kept_s);
+        EXPECT_GT(g(r.s), 0.0) << "past the crossing";
+        return r.s;
+    };
+    int calls_margin = 0, calls_time = 0;
+    EXPECT_LE(g(run(root - 1e-4, 3.15, margin_tol, calls_margin)), margin_tol);
+    EXPECT_LT(run(root - 1e-4, 3.15, 0.0, calls_time) - root, 2e-8);
+    EXPECT_LE(calls_margin, calls_time);
+    EXPECT_LE(g(run(root + 2e-8, 3.0, margin_tol, calls_margin)), margin_tol);
+    EXPECT_LT(run(root + 2e-8, 3.0, 0.0, calls_time) - root, 2e-8);
+    EXPECT_EQ(calls_margin, 1);
+    EXPECT_GE(calls_time, 2);
+}
+
 // A point inside the step where the interpolant held the event (s_end < 1), and accurate steps
 // never do: there is no event; the whole step is taken, its end stepped to and kept.
 TEST(EventRefinement, AnInsideEventThatNoAccurateStepConfirmsIsNone) {

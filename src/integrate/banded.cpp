@@ -28,13 +28,21 @@ namespace {
 
 // y += alpha A x over rows first .. last - 1 of a band known at compile time (the web's 5 and 11),
 // whose rows all have their full reach: the loop bounds are constants, the sums in the same order.
+// x's entries are carried in a window of registers: each row would otherwise load all w of them
+// again beside its w matrix entries.
 template <int ML, int MU>
-void multiply_band_rows(const double* a, double alpha, const double* x, double* y, int first, int last) {
+void multiply_band_rows(const double* __restrict a, double alpha, const double* __restrict x, double* __restrict y,
+                        int first, int last) {
     constexpr int w = ML + MU + 1;
+    if (first >= last) return;
+    double xs[w];  // xs[k] = x[i - ML + k]
+    for (int k = 0; k + 1 < w; ++k) xs[k + 1] = x[first - ML + k];
     for (int i = first; i < last; ++i) {
-        const double* ri = a + static_cast<std::size_t>(i) * w + ML;
+        for (int k = 0; k + 1 < w; ++k) xs[k] = xs[k + 1];
+        xs[w - 1] = x[i + MU];
+        const double* ri = a + static_cast<std::size_t>(i) * w;
         double s = 0.0;
-        for (int d = -ML; d <= MU; ++d) s += ri[d] * x[i + d];
+        for (int k = 0; k < w; ++k) s += ri[k] * xs[k];
         y[i] += alpha * s;
     }
 }
@@ -83,6 +91,7 @@ bool eliminate_full(double* a, double* inv_pivot, int k) {
         if (l == 0.0) continue;
         for (int d = 1; d <= MU; ++d) ri[d] -= l * rk[d];
     }
+    for (int d = 1; d <= MU; ++d) rk[d] *= inv;
     return true;
 }
 
@@ -108,6 +117,7 @@ bool BandMatrix::factor() {
             if (l == 0.0) continue;
             for (int d = 1; d <= span; ++d) ri[d] -= l * rk[d];
         }
+        for (int d = 1; d <= span; ++d) rk[d] *= inv;  // U's row over its pivot (see solve())
         return true;
     };
     // Steps ml .. n - 1 - max(ml, mu) see the whole band: row k reaches ml left and mu right, and
@@ -126,29 +136,58 @@ bool BandMatrix::factor() {
 namespace {
 
 // The two sweeps of solve() for a band known at compile time (the web's 5 and 11): interior rows
-// unrolled, the first and last rows of each sweep with their shorter reach.
+// unrolled, the first and last rows of each sweep with their shorter reach. The unknowns a row
+// needs are carried in a window of registers: read back from memory, each would wait on the
+// store just made (store-to-load forwarding, about as long as the multiply-add itself).
 template <int ML, int MU>
-void solve_band(const double* a, const double* inv_pivot, int n, double* b) {
+void solve_band(const double* __restrict a, const double* __restrict inv_pivot, int n, double* __restrict b) {
     constexpr int w = ML + MU + 1;
-    for (int i = 0; i < n; ++i) {
+    if (n <= std::max(ML, MU)) {
+        for (int i = 0; i < n; ++i) {
+            const double* ri = a + static_cast<std::size_t>(i) * w + ML;
+            double s = b[i];
+            for (int d = -i; d < 0; ++d) s -= ri[d] * b[i + d];
+            b[i] = s;
+        }
+        for (int i = n - 1; i >= 0; --i) {
+            const double* ri = a + static_cast<std::size_t>(i) * w + ML;
+            double s = b[i] * inv_pivot[i];
+            for (int d = n - 1 - i; d >= 1; --d) s -= ri[d] * b[i + d];
+            b[i] = s;
+        }
+        return;
+    }
+    for (int i = 0; i < ML; ++i) {
         const double* ri = a + static_cast<std::size_t>(i) * w + ML;
         double s = b[i];
-        if (i >= ML) {
-            for (int d = -ML; d < 0; ++d) s -= ri[d] * b[i + d];
-        } else {
-            for (int d = -i; d < 0; ++d) s -= ri[d] * b[i + d];
-        }
+        for (int d = -i; d < 0; ++d) s -= ri[d] * b[i + d];
         b[i] = s;
     }
-    for (int i = n - 1; i >= 0; --i) {
+    double lo[ML];  // lo[k] = b[i - ML + k]
+    for (int k = 0; k < ML; ++k) lo[k] = b[k];
+    for (int i = ML; i < n; ++i) {
         const double* ri = a + static_cast<std::size_t>(i) * w + ML;
         double s = b[i];
-        if (i + MU < n) {
-            for (int d = MU; d >= 1; --d) s -= ri[d] * b[i + d];
-        } else {
-            for (int d = n - 1 - i; d >= 1; --d) s -= ri[d] * b[i + d];
-        }
-        b[i] = s * inv_pivot[i];
+        for (int d = -ML; d < 0; ++d) s -= ri[d] * lo[ML + d];
+        b[i] = s;
+        for (int k = 0; k + 1 < ML; ++k) lo[k] = lo[k + 1];
+        lo[ML - 1] = s;
+    }
+    for (int i = n - 1; i >= n - MU; --i) {
+        const double* ri = a + static_cast<std::size_t>(i) * w + ML;
+        double s = b[i] * inv_pivot[i];
+        for (int d = n - 1 - i; d >= 1; --d) s -= ri[d] * b[i + d];
+        b[i] = s;
+    }
+    double hi[MU];  // hi[k] = b[i + 1 + k]
+    for (int k = 0; k < MU; ++k) hi[k] = b[n - MU + k];
+    for (int i = n - MU - 1; i >= 0; --i) {
+        const double* ri = a + static_cast<std::size_t>(i) * w + ML;
+        double s = b[i] * inv_pivot[i];
+        for (int d = MU; d >= 1; --d) s -= ri[d] * hi[d - 1];
+        b[i] = s;
+        for (int k = MU - 1; k > 0; --k) hi[k] = hi[k - 1];
+        hi[0] = s;
     }
 }
 
@@ -156,8 +195,9 @@ void solve_band(const double* a, const double* inv_pivot, int n, double* b) {
 
 void BandMatrix::solve(double* b) const {
     // Both sweeps are recurrences. Each row sums its terms from the farthest to the nearest
-    // unknown, so that only the last multiply-add waits for the unknown just computed, and the
-    // back sweep multiplies by the stored inverse pivot instead of dividing.
+    // unknown, so that only the last multiply-add waits for the unknown just computed. U's rows
+    // are stored over their pivots (factor()), so the back sweep's scaling by the inverse pivot
+    // comes first, off that path: one multiply-add per row on it, not a multiply-add and a multiply.
     if (ml_ == 5 && mu_ == 5) return solve_band<5, 5>(a_.data(), inv_pivot_.data(), n_, b);
     if (ml_ == 11 && mu_ == 11) return solve_band<11, 11>(a_.data(), inv_pivot_.data(), n_, b);
     for (int i = 0; i < n_; ++i) {
@@ -168,9 +208,9 @@ void BandMatrix::solve(double* b) const {
     }
     for (int i = n_ - 1; i >= 0; --i) {
         const double* ri = &a_[static_cast<std::size_t>(i) * w_ + ml_];
-        double s = b[i];
+        double s = b[i] * inv_pivot_[i];
         for (int d = std::min(n_ - 1 - i, mu_); d >= 1; --d) s -= ri[d] * b[i + d];
-        b[i] = s * inv_pivot_[i];
+        b[i] = s;
     }
 }
 

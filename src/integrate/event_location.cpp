@@ -61,8 +61,9 @@ double locate_event_on_hermite(OdeSystem& sys, double t, double H, const Eigen::
 
 RefinedEvent refine_event_by_steps(double H, double s_guess, double slope,
                                    const std::function<double(double)>& margin_after_step,
-                                   const std::function<void()>& keep, double s_end) {
-    // Crossing times are resolved to 1e-13 s, about 2e-8 of a step at N = 40.
+                                   const std::function<void()>& keep, double s_end, double margin_tol) {
+    // Crossing times are resolved to 1e-13 s, about 2e-8 of a step at N = 40, or the margin to
+    // margin_tol past its zero, whichever comes first.
     const double s_tol = 1e-13 / H;
     double a = 0.0, b = s_end;  // the margin is <= 0 at a and > 0 at b
     bool kept = false;
@@ -83,15 +84,17 @@ RefinedEvent refine_event_by_steps(double H, double s_guess, double slope,
             a = s;
         }
         if (b - a <= s_tol) break;
+        if (g > 0.0 && g <= margin_tol) break;
         // Secant on the last two accurate points (the interpolant's slope for the first), aimed
-        // half a tolerance past the crossing, so that a converged iterate holds the event. A
-        // margin at its rounding noise (exactly 0, say) only moves the next point past it.
+        // half a tolerance past the crossing (in margin, or else in time), so that a converged
+        // iterate holds the event. A margin at its rounding noise (exactly 0, say) only moves the
+        // next point past it.
         const double dg = it == 0 ? slope : (g - g_prev) / (s - s_prev);
         double s_new = 0.5 * (a + b);
         if (dg > 0.0 && std::isfinite(dg)) {
             const double correction = g / dg;
             if (g > 0.0 && std::abs(correction) <= s_tol) break;
-            s_new = s - correction + 0.5 * s_tol;
+            s_new = margin_tol > 0.0 ? s - (g - 0.5 * margin_tol) / dg : s - correction + 0.5 * s_tol;
             if (!(s_new > a && s_new < b)) s_new = 0.5 * (a + b);
         }
         s_prev = s, g_prev = g, s = s_new;

@@ -42,12 +42,16 @@ double locate_event_on_hermite(OdeSystem& sys, double t, double H, const Eigen::
 // (nothing kept then). When s_end < 1 came from the interpolant and no accurate step confirms
 // it, there is no event: the whole step is taken and kept, {1, false}. margin_after_step returns
 // NaN for a step that failed; that throws std::runtime_error (a numerical failure of the run).
+// The iterations end once the bracket is within 1e-13 s, or (margin_tol > 0) once a state past
+// the crossing has a margin of at most margin_tol: a stepper whose margins are only accurate to
+// its tolerance gains nothing from resolving the crossing further.
 struct RefinedEvent {
     double s;
     bool holds;
 };
 RefinedEvent refine_event_by_steps(double H, double s_guess, double slope,
                                    const std::function<double(double)>& margin_after_step,
-                                   const std::function<void()>& keep, double s_end = 1.0);
+                                   const std::function<void()>& keep, double s_end = 1.0,
+                                   double margin_tol = 0.0);
 
 }  // namespace opendraw

@@ -20,6 +20,12 @@ constexpr double kFactorCost = 1.5, kSolveCost = 1.2;
 // A Jacobian, in derivative calls (the web's analytic one is about 5; the differenced one 24):
 // a fixed cost per step, which favours the higher lines a little.
 constexpr double kJacobianCost = 5.0;
+// An event's crossing is sought until the margin past it is within this share of rtol (the
+// margins are relative, and the state is accurate to rtol): on (b) at N = 160 and rtol 1e-6 that
+// took the refinement from 2.86 to 2.09 iterations per event and 6 % of the derivative calls,
+// with every error of (b) at N = 40 and 160, rtol 1e-6 to 1e-8, within 2 % of resolving the
+// crossing to 1e-13 s (at 10 rtol the attach times at rtol 1e-6 came up to 2.2x further off).
+constexpr double kEventMarginShare = 0.1;
 
 }  // namespace
 
@@ -333,7 +339,7 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
                     return g;
                 };
                 const auto [s, holds] =
-                    refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = end_; }, s_end);
+                    refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = end_; }, s_end, kEventMarginShare * opt_.rtol);
                 y = interp_;
                 // The caller applies the event here: contacts and the node count change.
                 if (holds) jacobian_age_ = -1;
