@@ -84,14 +84,18 @@ bool eliminate_full(double* a, double* inv_pivot, int k) {
     if (!(std::abs(pivot) > 1e-12 * row)) return false;
     const double inv = 1.0 / pivot;
     inv_pivot[k] = inv;
+    // Row k's reach in registers: the rows below are then free of aliasing with it, and their
+    // updates vectorise.
+    double u[MU];
+    for (int d = 0; d < MU; ++d) u[d] = rk[d + 1];
     for (int i = k + 1; i <= k + ML; ++i) {
         double* ri = a + static_cast<std::size_t>(i) * w + ML + (k - i);
         const double l = ri[0] * inv;
         ri[0] = l;
         if (l == 0.0) continue;
-        for (int d = 1; d <= MU; ++d) ri[d] -= l * rk[d];
+        for (int d = 0; d < MU; ++d) ri[d + 1] -= l * u[d];
     }
-    for (int d = 1; d <= MU; ++d) rk[d] *= inv;
+    for (int d = 0; d < MU; ++d) rk[d + 1] = u[d] * inv;
     return true;
 }
 
