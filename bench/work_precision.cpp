@@ -10,7 +10,9 @@
 // between the table's 1/4, which misses the target's accuracy, and 1/16, which meets it, with
 // gbs, seulex and rkc at rtol 1e-6 in the same run, for the ratio at equal accuracy. "f" runs it
 // at 1e-9 s (about 30 min), where its attach times all lie closer to the reference's than the
-// reference's nearest attach to a sample instant (1.9e-8 s).
+// reference's nearest attach to a sample instant (1.9e-8 s). "t" alternates the default and
+// richardson_euler at 1/12 of its stable step (the cheapest that meets (b)'s accuracy at N = 160)
+// three times (about 9 min), for the target's ratio on a host whose speed drifts.
 // Prints markdown tables and writes work_precision_<scenario>.png (error against wall time).
 #include <cairo.h>
 
@@ -334,25 +336,32 @@ Row compare(const std::string& method, double tol, const FullRun& run, const Ful
 // Runs every method over [t_start, scene.time.end_s] from one state (the settled web, where
 // release and attach are regular; from the straight initial web a node can graze roll 2, and
 // whether it touches then hangs on 1e-9 m, which no tolerance study can compare across).
+WebState settled_web(Scene scene, double t_start) {
+    WebState start;
+    scene.time.end_s = t_start;
+    RunOptions opts;
+    opts.final_state = &start;
+    simulate(scene, {}, opts);
+    return start;
+}
+
+// Reference: gbs with 6 lines (order up to 12) at ref_rtol, explicit and with its events refined
+// to its own accuracy.
+FullRun events_reference(Scene s, const WebState& start, double ref_rtol) {
+    s.numerics.integrator = IntegratorKind::gbs;
+    s.numerics.rtol = ref_rtol;
+    s.numerics.stages = 6;
+    return full_run(s, &start);
+}
+
 std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<double>& rtols, double ref_rtol,
                                  const std::vector<double>& re_step_factors,
                                  [[maybe_unused]] const std::vector<double>& peer_rtols) {
     std::vector<Row> rows;
-    WebState start;
-    {
-        Scene settle = scene;
-        settle.time.end_s = t_start;
-        RunOptions opts;
-        opts.final_state = &start;
-        simulate(settle, {}, opts);
-    }
-    // Reference: gbs with 6 lines (order up to 12) at ref_rtol, explicit and with its events
-    // refined to its own accuracy; checked by seulex with 12 lines at 10 ref_rtol.
+    const WebState start = settled_web(scene, t_start);
+    // The reference, checked by seulex with 12 lines at 10 ref_rtol.
+    const FullRun ref = events_reference(scene, start, ref_rtol);
     Scene s = scene;
-    s.numerics.integrator = IntegratorKind::gbs;
-    s.numerics.rtol = ref_rtol;
-    s.numerics.stages = 6;
-    const FullRun ref = full_run(s, &start);
     s.numerics.integrator = IntegratorKind::seulex;
     s.numerics.stages = 12;
     s.numerics.rtol = 10 * ref_rtol;
@@ -413,6 +422,31 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
         rows.push_back(row);
     }
 #endif
+    return rows;
+}
+
+// The (b) target's ratio at N = 160 on a machine whose speed drifts: the default (seulex at rtol
+// 1e-6) and richardson_euler at the step of its cheapest passing row (1/12 of its stable step),
+// alternated `pairs` times from one settled web, each pair's times and errors in a row of their
+// own, so that a drift of the host shows as a spread of the pairs' ratios instead of in one.
+std::vector<Row> scenario_target_pairs(Scene scene, double t_start, int pairs) {
+    std::vector<Row> rows;
+    const WebState start = settled_web(scene, t_start);
+    const FullRun ref = events_reference(scene, start, 1e-11);
+    Scene s = scene, r = scene;
+    s.numerics.integrator = IntegratorKind::seulex;
+    s.numerics.rtol = 1e-6;
+    r.numerics.integrator = IntegratorKind::richardson_euler;
+    r.numerics.macro_step_s = auto_macro_step(scene) / 12;
+    for (int p = 0; p < pairs; ++p) {
+        const FullRun sr = full_run(s, &start);
+        const FullRun re = full_run(r, &start);
+        rows.push_back(compare("seulex k<=10", s.numerics.rtol, sr, ref));
+        rows.push_back(compare("richardson_euler m=2", re.result.macro_step_s, re, ref));
+        char note[64];
+        std::snprintf(note, sizeof note, "pair %d: %.1fx", p + 1, re.result.wall_s / sr.result.wall_s);
+        rows.back().note += (rows.back().note.empty() ? "" : "; ") + std::string(note);
+    }
     return rows;
 }
 
@@ -509,6 +543,16 @@ int main(int argc, char** argv) {
         const auto rows = scenario_events(s, 0.2, {1e-6}, 1e-11, {1.0 / 8, 1.0 / 12, 1.0 / 16}, {});
         print_table("(b) steady state with events, 0.2-0.3 s, N = 160, richardson_euler at fine steps"
                     " (reference: gbs 6 lines, rtol 1e-11)", rows);
+    }
+    if (which.find('t') != std::string::npos) {
+        Scene s;
+        s.name = "wp_b";
+        s.numerics.nodes = 160;
+        s.time.end_s = 0.3;
+        s.time.sample_interval_s = 1e-4;
+        const auto rows = scenario_target_pairs(s, 0.2, 3);
+        print_table("(b) steady state with events, 0.2-0.3 s, N = 160: the default and richardson_euler's cheapest"
+                    " passing step, alternated (reference: gbs 6 lines, rtol 1e-11)", rows);
     }
     if (which.find('f') != std::string::npos) {
         // richardson_euler where its attach times all lie within the reference's closest
