@@ -36,6 +36,9 @@ add_custom_command(OUTPUT ${OPENDRAW_SHADER_CPP}
   COMMENT "Embedding shaders")
 add_library(opendraw_core STATIC ${OPENDRAW_SOURCES} ${OPENDRAW_SHADER_CPP})
 target_include_directories(opendraw_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+# No code here reads errno after a math call; without it std::sqrt is one instruction and the
+# force loops' square roots vectorise (the values are the same to the bit).
+target_compile_options(opendraw_core PRIVATE -fno-math-errno)
 target_link_libraries(opendraw_core PUBLIC Eigen3::Eigen yaml-cpp PNG::PNG PkgConfig::OSMESA PkgConfig::LIBAV
                       PkgConfig::FREETYPE PkgConfig::CAIRO Threads::Threads)
 

@@ -5,12 +5,18 @@
 namespace opendraw {
 
 void compute_bond_geometry(const WebFrame& f) {
+    // Restrict-qualified (the outputs alias no input), so the square roots run two at a time.
+    const double* __restrict x = f.x;
+    const double* __restrict y = f.y;
+    double* __restrict bdx = f.bond_dx;
+    double* __restrict bdy = f.bond_dy;
+    double* __restrict len = f.bond_len;
     for (int j = 0; j + 1 < f.n; ++j) {
-        const double dx = f.x[j + 1] - f.x[j];
-        const double dy = f.y[j + 1] - f.y[j];
-        f.bond_dx[j] = dx;
-        f.bond_dy[j] = dy;
-        f.bond_len[j] = std::sqrt(dx * dx + dy * dy);
+        const double dx = x[j + 1] - x[j];
+        const double dy = y[j + 1] - y[j];
+        bdx[j] = dx;
+        bdy[j] = dy;
+        len[j] = std::sqrt(dx * dx + dy * dy);
     }
 }
 
