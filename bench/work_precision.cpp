@@ -336,6 +336,16 @@ Row compare(const std::string& method, double tol, const FullRun& run, const Ful
 // Runs every method over [t_start, scene.time.end_s] from one state (the settled web, where
 // release and attach are regular; from the straight initial web a node can graze roll 2, and
 // whether it touches then hangs on 1e-9 m, which no tolerance study can compare across).
+// (b)'s scene: the steady state at N nodes to 0.3 s, sampled every 0.1 ms (its runs start at 0.2 s).
+Scene events_scene(int nodes) {
+    Scene s;
+    s.name = "wp_b";
+    s.numerics.nodes = nodes;
+    s.time.end_s = 0.3;
+    s.time.sample_interval_s = 1e-4;
+    return s;
+}
+
 WebState settled_web(Scene scene, double t_start) {
     WebState start;
     scene.time.end_s = t_start;
@@ -518,11 +528,7 @@ int main(int argc, char** argv) {
         for (int n : {40, 160}) {
             if (which.find("40") != std::string::npos && n != 40) continue;
             if (which.find("160") != std::string::npos && n != 160) continue;
-            Scene s;
-            s.name = "wp_b";
-            s.numerics.nodes = n;
-            s.time.end_s = 0.3;
-            s.time.sample_interval_s = 1e-4;
+            const Scene s = events_scene(n);
             // richardson_euler converges at first order through events (they fall on substeps), so
             // its rows span a wide range of steps, down to one that meets the target's accuracy
             // (at N = 160 the last row alone takes minutes).
@@ -535,21 +541,13 @@ int main(int argc, char** argv) {
         }
     }
     if (which.find('r') != std::string::npos) {
-        Scene s;
-        s.name = "wp_b";
-        s.numerics.nodes = 160;
-        s.time.end_s = 0.3;
-        s.time.sample_interval_s = 1e-4;
+        const Scene s = events_scene(160);
         const auto rows = scenario_events(s, 0.2, {1e-6}, 1e-11, {1.0 / 8, 1.0 / 12, 1.0 / 16}, {});
         print_table("(b) steady state with events, 0.2-0.3 s, N = 160, richardson_euler at fine steps"
                     " (reference: gbs 6 lines, rtol 1e-11)", rows);
     }
     if (which.find('t') != std::string::npos) {
-        Scene s;
-        s.name = "wp_b";
-        s.numerics.nodes = 160;
-        s.time.end_s = 0.3;
-        s.time.sample_interval_s = 1e-4;
+        const Scene s = events_scene(160);
         const auto rows = scenario_target_pairs(s, 0.2, 3);
         print_table("(b) steady state with events, 0.2-0.3 s, N = 160: the default and richardson_euler's cheapest"
                     " passing step, alternated (reference: gbs 6 lines, rtol 1e-11)", rows);
@@ -558,11 +556,7 @@ int main(int argc, char** argv) {
         // richardson_euler where its attach times all lie within the reference's closest
         // attach-to-sample distance (1.9e-8 s), so that no sample's error turns on which side of
         // an attach it falls: 1e-9 s (about 30 min), beside seulex at rtol 1e-8.
-        Scene s;
-        s.name = "wp_b";
-        s.numerics.nodes = 160;
-        s.time.end_s = 0.3;
-        s.time.sample_interval_s = 1e-4;
+        const Scene s = events_scene(160);
         const auto rows = scenario_events(s, 0.2, {1e-8}, 1e-11, {1e-9 / auto_macro_step(s)}, {});
         print_table("(b) steady state with events, 0.2-0.3 s, N = 160, richardson_euler at 1e-9 s"
                     " (reference: gbs 6 lines, rtol 1e-11)", rows);
