@@ -139,28 +139,13 @@ bool BandMatrix::factor() {
 
 namespace {
 
-// The two sweeps of solve() for a band known at compile time (the web's 5 and 11): interior rows
-// unrolled, the first and last rows of each sweep with their shorter reach. The unknowns a row
-// needs are carried in a window of registers: read back from memory, each would wait on the
-// store just made (store-to-load forwarding, about as long as the multiply-add itself).
+// The two sweeps of solve() for a band known at compile time (the web's 5 and 11) and n above it:
+// interior rows unrolled, the first and last rows of each sweep with their shorter reach. The
+// unknowns a row needs are carried in a window of registers: read back from memory, each would
+// wait on the store just made (store-to-load forwarding, about as long as the multiply-add).
 template <int ML, int MU>
 void solve_band(const double* __restrict a, const double* __restrict inv_pivot, int n, double* __restrict b) {
     constexpr int w = ML + MU + 1;
-    if (n <= std::max(ML, MU)) {
-        for (int i = 0; i < n; ++i) {
-            const double* ri = a + static_cast<std::size_t>(i) * w + ML;
-            double s = b[i];
-            for (int d = -i; d < 0; ++d) s -= ri[d] * b[i + d];
-            b[i] = s;
-        }
-        for (int i = n - 1; i >= 0; --i) {
-            const double* ri = a + static_cast<std::size_t>(i) * w + ML;
-            double s = b[i] * inv_pivot[i];
-            for (int d = n - 1 - i; d >= 1; --d) s -= ri[d] * b[i + d];
-            b[i] = s;
-        }
-        return;
-    }
     for (int i = 0; i < ML; ++i) {
         const double* ri = a + static_cast<std::size_t>(i) * w + ML;
         double s = b[i];
@@ -202,8 +187,10 @@ void BandMatrix::solve(double* b) const {
     // unknown, so that only the last multiply-add waits for the unknown just computed. U's rows
     // are stored over their pivots (factor()), so the back sweep's scaling by the inverse pivot
     // comes first, off that path: one multiply-add per row on it, not a multiply-add and a multiply.
-    if (ml_ == 5 && mu_ == 5) return solve_band<5, 5>(a_.data(), inv_pivot_.data(), n_, b);
-    if (ml_ == 11 && mu_ == 11) return solve_band<11, 11>(a_.data(), inv_pivot_.data(), n_, b);
+    if (n_ > std::max(ml_, mu_)) {
+        if (ml_ == 5 && mu_ == 5) return solve_band<5, 5>(a_.data(), inv_pivot_.data(), n_, b);
+        if (ml_ == 11 && mu_ == 11) return solve_band<11, 11>(a_.data(), inv_pivot_.data(), n_, b);
+    }
     for (int i = 0; i < n_; ++i) {
         const double* ri = &a_[static_cast<std::size_t>(i) * w_ + ml_];
         double s = b[i];

@@ -339,7 +339,8 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
                     return g;
                 };
                 const auto [s, holds] =
-                    refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = end_; }, s_end, kEventMarginShare * opt_.rtol);
+                    refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = end_; }, s_end,
+                                          kEventMarginShare * opt_.rtol);
                 y = interp_;
                 // The caller applies the event here: contacts and the node count change.
                 if (holds) jacobian_age_ = -1;
