@@ -60,8 +60,18 @@ struct OscillatorCrossing final : OdeSystem {
 
 // Steps OscillatorCrossing up to its event: the state handed back must be past the crossing, and
 // the crossing and the state within `tolerance` of the exact ones.
-inline void expect_crossing_at_method_accuracy(Stepper& stepper, double rtol, double tolerance) {
-    OscillatorCrossing sys;
+// The same in the reduced (q, v) form the web uses, where seulex solves for v only.
+struct OscillatorCrossingReduced final : OdeSystem {
+    OscillatorCrossing full;
+    void derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) override { full.derivative(t, y, dydt); }
+    bool event_pending() const override { return full.event_pending(); }
+    double event_margin() const override { return full.event_margin(); }
+    SecondOrderStructure second_order_structure() const override { return {{0}, {1}, {}, 0, 0}; }
+};
+
+template <class System = OscillatorCrossing>
+void expect_crossing_at_method_accuracy(Stepper& stepper, double rtol, double tolerance) {
+    System sys;
     Eigen::VectorXd y(2), f;
     y << 1.0, 0.0;
     double t = 0.0, last_step = 0.0;

@@ -86,6 +86,15 @@ TEST(Seulex, LocatesAnEventAtTheMethodsAccuracy) {
     }
 }
 
+// The same in the reduced (q, v) form the web uses, where the lines solve for v only and every
+// line's first substep takes its coupling term from products formed once per start.
+TEST(Seulex, LocatesAnEventAtTheMethodsAccuracyInTheReducedForm) {
+    for (double rtol : {1e-6, 1e-8, 1e-10}) {
+        LinearImplicitExtrapolation stepper({.max_lines = 10, .rtol = rtol, .first_step_s = 0.1});
+        expect_crossing_at_method_accuracy<OscillatorCrossingReduced>(stepper, rtol, 30.0 * rtol);
+    }
+}
+
 // The Jacobians of these problems do not change along the solution, so a reused one is exact. At
 // rtol 1e-6 and below the stepper must keep it for several steps (at 1e-4 the steps run near the
 // renewal threshold of the error model and it need not), and at every tolerance the error must

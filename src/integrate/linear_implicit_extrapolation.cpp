@@ -26,6 +26,13 @@ constexpr double kJacobianCost = 5.0;
 // with every error of (b) at N = 40 and 160, rtol 1e-6 to 1e-8, within 2 % of resolving the
 // crossing to 1e-13 s (at 10 rtol the attach times at rtol 1e-6 came up to 2.2x further off).
 constexpr double kEventMarginShare = 0.1;
+// A refinement step within this share of the length that the lines from its start were last
+// factored for keeps their factors: a W-method with W = (1 +- 0.01) J, whose lines keep the
+// extrapolation's expansion (one W for all lines) and are near L-stable. On (b) at N = 160
+// (0.1 s, rtol 1e-6) that made seulex 2-3 % faster in alternating runs with every error of
+// rtol 1e-6 to 1e-8 within 1 %; at 5 % and 20 % the attach times at rtol 1e-8 came 1.3x and 7.5x
+// further off.
+constexpr double kMatrixReuse = 0.01;
 
 }  // namespace
 
@@ -52,41 +59,89 @@ LinearImplicitExtrapolation::LinearImplicitExtrapolation(const Options& options)
     k_ = opt_.fixed_order ? opt_.max_lines : std::clamp(static_cast<int>(-std::log10(opt_.rtol) * 0.6 + 1.5), 2, k_top_);
 }
 
-void LinearImplicitExtrapolation::solve_step(double h, Eigen::VectorXd& r) {
+void LinearImplicitExtrapolation::prepare_first_coupling(const Eigen::VectorXd& f0) {
+    if (second_.empty() || (coupling_start_ == &f0 && coupling_jacobian_ == jacobians_)) return;
+    const int n = static_cast<int>(second_.v.size());
+    auto coupling = [&](const Eigen::VectorXd& g, Eigen::VectorXd& out) {
+        for (int b = 0; b < n; ++b) rhs_banded_[b] = g[second_.q[b]];
+        out.setZero(n);
+        K_.multiply_add(1.0, rhs_banded_.data(), out.data());
+        for (std::size_t o = 0; o < second_.other.size(); ++o) out += g[second_.other[o]] * other_columns_[o];
+    };
+    coupling(f0, coupling_f0_);
+    if (time_dependent_) coupling(f_t_, coupling_ft_);
+    coupling_start_ = &f0;
+    coupling_jacobian_ = jacobians_;
+}
+
+void LinearImplicitExtrapolation::substep(double h, double hm, const Eigen::VectorXd& f, bool first_substep,
+                                          Eigen::VectorXd& out) {
+    // (I - h J) delta = r with r = h f(t_m, y_m) + h^2 df/dt: the linearly implicit Euler of the
+    // system with time as a state, which keeps the extrapolation's error expansion for
+    // time-dependent inputs. With matrices made for hm != h (the refinement's W-method,
+    // W = (hm / h) J, hm within kMatrixReuse of h) the time column scales alike: h hm df/dt.
     if (second_.empty()) {
+        if (time_dependent_) delta_ = h * f + (h * hm) * f_t_;
+        else delta_ = h * f;
         const int dim = static_cast<int>(band_.order.size());
-        for (int b = 0; b < dim; ++b) rhs_banded_[b] = r[band_.order[b]];
+        for (int b = 0; b < dim; ++b) rhs_banded_[b] = delta_[band_.order[b]];
         M_->solve(rhs_banded_.data());
-        for (int b = 0; b < dim; ++b) r[band_.order[b]] = rhs_banded_[b];
+        for (int b = 0; b < dim; ++b) out[band_.order[b]] += rhs_banded_[b];
         return;
     }
     // With J = [[0, I, 0], [K, C, D], [0, 0, 0]] for (q, v, other):
-    //   d_other = r_other,  (I - h C - h^2 K) d_v = r_v + h K r_q + h D r_other,  d_q = r_q + h d_v.
+    //   d_other = r_other,  (I - h C - h^2 K) d_v = r_v + h K r_q + h D r_other,  d_q = r_q + h d_v
+    // (h the matrix's hm throughout). r is gathered from f (and f_t) straight into the reduced
+    // order, and d added into out.
     const int n = static_cast<int>(second_.v.size());
-    for (int b = 0; b < n; ++b) {
-        rhs_v_[b] = r[second_.v[b]];
-        rhs_banded_[b] = r[second_.q[b]];
+    const int* v = second_.v.data();
+    const int* q = second_.q.data();
+    double* rv = rhs_v_.data();
+    double* rq = rhs_banded_.data();
+    const double h2 = h * hm;
+    if (time_dependent_) {
+        for (int b = 0; b < n; ++b) {
+            rv[b] = h * f[v[b]] + h2 * f_t_[v[b]];
+            rq[b] = h * f[q[b]] + h2 * f_t_[q[b]];
+        }
+    } else {
+        for (int b = 0; b < n; ++b) {
+            rv[b] = h * f[v[b]];
+            rq[b] = h * f[q[b]];
+        }
     }
-    K_.multiply_add(h, rhs_banded_.data(), rhs_v_.data());
-    for (std::size_t o = 0; o < second_.other.size(); ++o) rhs_v_ += (h * r[second_.other[o]]) * other_columns_[o];
-    M_->solve(rhs_v_.data());
-    for (int b = 0; b < n; ++b) {
-        r[second_.v[b]] = rhs_v_[b];
-        r[second_.q[b]] = rhs_banded_[b] + h * rhs_v_[b];
+    auto r_other = [&](std::size_t o) {
+        const int i = second_.other[o];
+        return time_dependent_ ? h * f[i] + h2 * f_t_[i] : h * f[i];
+    };
+    if (first_substep) {
+        // r_q = h f0_q + h hm f_t_q (and so r_other): hm K r_q + hm D r_other from the start's products.
+        rhs_v_ += (hm * h) * coupling_f0_;
+        if (time_dependent_) rhs_v_ += (hm * h2) * coupling_ft_;
+    } else {
+        K_.multiply_add(hm, rq, rv);
+        for (std::size_t o = 0; o < second_.other.size(); ++o) rhs_v_ += (hm * r_other(o)) * other_columns_[o];
     }
+    M_->solve(rv);
+    for (int b = 0; b < n; ++b) {
+        out[v[b]] += rv[b];
+        out[q[b]] += rq[b] + hm * rv[b];
+    }
+    for (std::size_t o = 0; o < second_.other.size(); ++o) out[second_.other[o]] += r_other(o);
 }
 
 bool LinearImplicitExtrapolation::line(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0,
-                                       double H, int j) {
+                                       double H, int j, double H_matrix) {
     const int n = j;
     const double h = H / n;
+    const double hm = H_matrix > 0.0 ? H_matrix / n : h;
     // Line j's factors are kept while neither its h nor the Jacobian changes: steps of one length
     // under a reused Jacobian (dt_max-bound runs) factor nothing.
     M_ = &lines_lu_[j];
-    if (lu_h_[j] != h || lu_jacobian_[j] != jacobians_) {
-        if (second_.empty()) M_->assign_identity_minus(h, J_);
-        else M_->assign_identity_minus(h, C_, h * h, K_);
-        lu_h_[j] = h;
+    if (lu_h_[j] != hm || lu_jacobian_[j] != jacobians_) {
+        if (second_.empty()) M_->assign_identity_minus(hm, J_);
+        else M_->assign_identity_minus(hm, C_, hm * hm, K_);
+        lu_h_[j] = hm;
         lu_jacobian_[j] = jacobians_;
         if (!M_->factor()) {
             lu_h_[j] = 0.0;
@@ -98,6 +153,7 @@ bool LinearImplicitExtrapolation::line(OdeSystem& sys, double t, const Eigen::Ve
     // rounding put a floor of ~1e-9 a0 under 10 lines; increments are ~H v, 300x smaller.
     Eigen::VectorXd& out = T_[j - 1];
     out.setZero(y.size());
+    prepare_first_coupling(f0);
     for (int m = 0; m < n; ++m) {
         const Eigen::VectorXd* f = &f0;
         if (m > 0) {
@@ -106,13 +162,7 @@ bool LinearImplicitExtrapolation::line(OdeSystem& sys, double t, const Eigen::Ve
             ++rhs_;
             f = &f_;
         }
-        // (I - h J) (y_{m+1} - y_m) = h f(t_m, y_m) + h^2 df/dt: the linearly implicit Euler of
-        // the system with time as a state, which keeps the extrapolation's error expansion
-        // for time-dependent inputs (a W-method would lose it on stiff components).
-        if (time_dependent_) delta_ = h * (*f) + (h * h) * f_t_;
-        else delta_ = h * (*f);
-        solve_step(h, delta_);
-        out += delta_;
+        substep(h, hm, *f, m == 0, out);
     }
     if (!out.allFinite()) return false;
     // Aitken-Neville for an error expansion in powers of h (HNW IV.9):
@@ -216,6 +266,7 @@ void LinearImplicitExtrapolation::compute_jacobian(OdeSystem& sys, double t, con
 Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eigen::VectorXd& y,
                                                   const Eigen::VectorXd& f0, double dt_max) {
     scales_ = sys.state_scales(y);
+    coupling_start_ = nullptr;  // a new f0 and f_t
     dt_max = std::min(dt_max, sys.max_step_s());  // the system's events' resolution
     double H = std::min(h_next_, dt_max);
     // An analytic Jacobian (about 5 derivative calls on the web, against about 60 for a step of 7
@@ -325,9 +376,14 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
                 event_y_ = y;
                 anchor_f_ = f0;
                 double anchor_s = 0.0;
+                // Length (in s) of the step whose matrices the lines from this anchor last made:
+                // the main step's at first. A step within kMatrixReuse of it uses them.
+                double matrix_len = 1.0;
                 auto margin_after_step = [&](double s) {
+                    const double len = s - anchor_s;
+                    if (!(std::abs(len / matrix_len - 1.0) <= kMatrixReuse)) matrix_len = len;
                     for (int j = 1; j <= kc; ++j) {
-                        if (!line(sys, t + anchor_s * H, event_y_, anchor_f_, (s - anchor_s) * H, j))
+                        if (!line(sys, t + anchor_s * H, event_y_, anchor_f_, len * H, j, matrix_len * H))
                             return std::numeric_limits<double>::quiet_NaN();
                         if (j >= 2 && scaled_difference() <= 1.0) break;
                     }
@@ -335,7 +391,10 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
                     sys.derivative(t + s * H, end_, work_f_);
                     ++rhs_;
                     const double g = sys.event_margin();
-                    if (!(g > 0.0)) event_y_ = end_, anchor_f_ = work_f_, anchor_s = s;
+                    if (!(g > 0.0)) {
+                        event_y_ = end_, anchor_f_ = work_f_, anchor_s = s, matrix_len = -1.0;
+                        if (coupling_start_ == &anchor_f_) coupling_start_ = nullptr;
+                    }
                     return g;
                 };
                 const auto [s, holds] =

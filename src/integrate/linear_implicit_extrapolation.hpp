@@ -37,10 +37,18 @@ public:
 private:
     // Line j (1-based) over H from (t, y): the linearly implicit Euler with n_j = j substeps into
     // T_[j-1], then Aitken-Neville, so that T_[0] = T_{j,j} and T_[1] = T_{j,j-1}. False if its
-    // matrix is singular or the line is not finite.
-    bool line(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0, double H, int j);
-    // One linear solve (I - h J) delta = r, in place on r (state order).
-    void solve_step(double h, Eigen::VectorXd& r);
+    // matrix is singular or the line is not finite. H_matrix > 0: the matrices are those of a
+    // step of that length, I - (H_matrix / j) J (a W-method, W = (H_matrix / H) J).
+    bool line(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0, double H, int j,
+              double H_matrix = 0.0);
+    // One substep's linear solve (I - hm J) delta = h f + h hm f_t, delta added into out (state
+    // order). first_substep: f is the line's f0, whose coupling term comes from the products
+    // prepare_first_coupling formed.
+    void substep(double h, double hm, const Eigen::VectorXd& f, bool first_substep, Eigen::VectorXd& out);
+    // K f0_q + D f0_other and the same of f_t (reduced form): every line's first substep starts
+    // from f0, so its coupling term h K r_q + h D r_other is a multiple of these, formed once per
+    // start and Jacobian instead of one banded product per line.
+    void prepare_first_coupling(const Eigen::VectorXd& f0);
     // Takes the system's band structure; true if it differs from the one the Jacobian was made for.
     bool update_structure(const OdeSystem& sys, const Eigen::VectorXd& y);
     void compute_jacobian(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0);
@@ -84,6 +92,9 @@ private:
     BandMatrix K_, C_;
     std::vector<Eigen::VectorXd> other_columns_;
     Eigen::VectorXd rhs_v_;
+    Eigen::VectorXd coupling_f0_, coupling_ft_;
+    const Eigen::VectorXd* coupling_start_ = nullptr;  // the f0 they were formed from (nullptr: none)
+    long coupling_jacobian_ = -1;
     std::vector<Eigen::VectorXd> T_;
     Eigen::VectorXd f_, f_t_, delta_, rhs_banded_, work_y_, work_f_, f1_, scales_, interp_, end_, event_y_, anchor_f_, inside_;
 };
