@@ -12,7 +12,8 @@
 // at 1e-9 s (about 30 min), where its attach times all lie closer to the reference's than the
 // reference's nearest attach to a sample instant (1.9e-8 s). "t" alternates the default and
 // richardson_euler at 1/12 of its stable step (the cheapest that meets (b)'s accuracy at N = 160)
-// three times (about 9 min), for the target's ratio on a host whose speed drifts.
+// three times, seulex's time the mean of eight runs around each (about 7 min), for the target's
+// ratio on a host whose speed drifts.
 // Prints markdown tables and writes work_precision_<scenario>.png (error against wall time).
 #include <cairo.h>
 
@@ -439,6 +440,10 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
 // 1e-6) and richardson_euler at the step of its cheapest passing row (1/12 of its stable step),
 // alternated `pairs` times from one settled web, each pair's times and errors in a row of their
 // own, so that a drift of the host shows as a spread of the pairs' ratios instead of in one.
+// seulex's run is about 1 s against richardson_euler's 100 s, so a second's slowdown of the host
+// moved one pair's ratio by up to 30 %: each pair times seulex as the mean of kBracket runs
+// before and kBracket after richardson_euler's, which spreads its sample over the other's span
+// (a mean against a mean: a median would drop seulex's slow runs and not richardson_euler's).
 std::vector<Row> scenario_target_pairs(Scene scene, double t_start, int pairs) {
     std::vector<Row> rows;
     const WebState start = settled_web(scene, t_start);
@@ -448,13 +453,30 @@ std::vector<Row> scenario_target_pairs(Scene scene, double t_start, int pairs) {
     s.numerics.rtol = 1e-6;
     r.numerics.integrator = IntegratorKind::richardson_euler;
     r.numerics.macro_step_s = auto_macro_step(scene) / 12;
+    constexpr int kBracket = 4;
     for (int p = 0; p < pairs; ++p) {
-        const FullRun sr = full_run(s, &start);
+        double sum_s = 0.0, min_s = 1e300, max_s = 0.0;
+        auto time_seulex = [&] {
+            FullRun run = full_run(s, &start);
+            sum_s += run.result.wall_s;
+            min_s = std::min(min_s, run.result.wall_s);
+            max_s = std::max(max_s, run.result.wall_s);
+            return run;
+        };
+        FullRun sr;
+        for (int k = 0; k < kBracket; ++k) sr = time_seulex();
         const FullRun re = full_run(r, &start);
-        rows.push_back(compare("seulex k<=10", s.numerics.rtol, sr, ref));
+        for (int k = 0; k < kBracket; ++k) time_seulex();
+        const double mean_s = sum_s / (2 * kBracket);
+        Row row = compare("seulex k<=10", s.numerics.rtol, sr, ref);
+        row.wall_s = mean_s;
+        char note[96];
+        std::snprintf(note, sizeof note, "mean of %d runs around the next row's (%.3f-%.3f s)", 2 * kBracket, min_s,
+                      max_s);
+        row.note += (row.note.empty() ? "" : "; ") + std::string(note);
+        rows.push_back(row);
         rows.push_back(compare("richardson_euler m=2", re.result.macro_step_s, re, ref));
-        char note[64];
-        std::snprintf(note, sizeof note, "pair %d: %.1fx", p + 1, re.result.wall_s / sr.result.wall_s);
+        std::snprintf(note, sizeof note, "pair %d: %.1fx", p + 1, re.result.wall_s / mean_s);
         rows.back().note += (rows.back().note.empty() ? "" : "; ") + std::string(note);
     }
     return rows;
