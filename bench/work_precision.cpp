@@ -334,9 +334,6 @@ Row compare(const std::string& method, double tol, const FullRun& run, const Ful
     return row;
 }
 
-// Runs every method over [t_start, scene.time.end_s] from one state (the settled web, where
-// release and attach are regular; from the straight initial web a node can graze roll 2, and
-// whether it touches then hangs on 1e-9 m, which no tolerance study can compare across).
 // (b)'s scene: the steady state at N nodes to 0.3 s, sampled every 0.1 ms (its runs start at 0.2 s).
 Scene events_scene(int nodes) {
     Scene s;
@@ -347,6 +344,9 @@ Scene events_scene(int nodes) {
     return s;
 }
 
+// Runs every method over [t_start, scene.time.end_s] from one state (the settled web, where
+// release and attach are regular; from the straight initial web a node can graze roll 2, and
+// whether it touches then hangs on 1e-9 m, which no tolerance study can compare across).
 WebState settled_web(Scene scene, double t_start) {
     WebState start;
     scene.time.end_s = t_start;

@@ -377,7 +377,8 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
                 anchor_f_ = f0;
                 double anchor_s = 0.0;
                 // Length (in s) of the step whose matrices the lines from this anchor last made:
-                // the main step's at first. A step within kMatrixReuse of it uses them.
+                // the main step's at first, -1 once the anchor moves (none from it yet). A step
+                // within kMatrixReuse of it uses them.
                 double matrix_len = 1.0;
                 auto margin_after_step = [&](double s) {
                     const double len = s - anchor_s;
