@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "frozen_web.hpp"
+#include "integrate/dormand_prince_853.hpp"
 #include "integrate/gragg_bulirsch_stoer.hpp"
 #include "integrate/linear_implicit_extrapolation.hpp"
 #include "integrate/richardson_euler.hpp"
@@ -169,13 +170,20 @@ Trajectory run_own(Stepper& stepper, OdeSystem& sys, Eigen::VectorXd y, const st
     const auto t0 = Clock::now();
     Eigen::VectorXd f;
     double t = 0.0;
+    sys.derivative(t, y, f);
+    ++tr.rhs;
     for (double target : t_out) {
         while (t < target) {
-            sys.derivative(t, y, f);
-            ++tr.rhs;
             const auto r = stepper.step(sys, t, y, f, target - t);
             t = r.dt_taken >= target - t ? target : t + r.dt_taken;
             ++tr.steps;
+            // As the run loop: an explicit stepper's end derivative is the next step's f0.
+            if (const Eigen::VectorXd* f_end = stepper.derivative_at_end()) {
+                f = *f_end;
+            } else {
+                sys.derivative(t, y, f);
+                ++tr.rhs;
+            }
         }
         tr.states.push_back(y);
     }
@@ -183,6 +191,40 @@ Trajectory run_own(Stepper& stepper, OdeSystem& sys, Eigen::VectorXd y, const st
     tr.rhs += stepper.rhs_evaluations();
     tr.jac = stepper.jacobian_evaluations();
     return tr;
+}
+
+// Wall times of runs this short (10 ms of (a) at N = 40 takes 2-50 ms) move by 10-30 % on these
+// VMs from one run to the next: a run under kRepeatBelow_s is repeated kRepeats times, each with
+// a fresh stepper, and timed by the median. The runs are deterministic, so only the time differs.
+constexpr double kRepeatBelow_s = 0.5;
+constexpr int kRepeats = 5;
+template <class Run>
+auto median_timed(Run run) {
+    auto first = run();
+    if (first.wall_s >= kRepeatBelow_s) return first;
+    std::vector<double> walls{first.wall_s};
+    for (int i = 1; i < kRepeats; ++i) walls.push_back(run().wall_s);
+    std::nth_element(walls.begin(), walls.begin() + kRepeats / 2, walls.end());
+    first.wall_s = walls[kRepeats / 2];
+    return first;
+}
+
+struct OwnRun {
+    Trajectory tr;
+    long rejected = 0;
+    double wall_s = 0;
+};
+// One row's run of a stepper made by make() (fresh for each repeat).
+template <class Make>
+OwnRun run_own_timed(Make make, OdeSystem& sys, const Eigen::VectorXd& y0, const std::vector<double>& t_out) {
+    return median_timed([&] {
+        auto stepper = make();
+        OwnRun r;
+        r.tr = run_own(stepper, sys, y0, t_out);
+        r.rejected = stepper.rejected_steps();
+        r.wall_s = r.tr.wall_s;
+        return r;
+    });
 }
 
 std::vector<Row> scenario_a(int nodes) {
@@ -193,12 +235,17 @@ std::vector<Row> scenario_a(int nodes) {
     Scene scene = web->scene;
     const double dt_auto = auto_macro_step(scene);
 
-    // Reference: gbs (6 lines, order up to 12) at rtol 1e-12, explicit and so independent of the
-    // implicit methods' Jacobian and linear algebra; checked against seulex (6 stages) at rtol
-    // 1e-11 and richardson_euler (3 extrapolations) at a quarter of its stable step. The table's
-    // first rows give their distances.
-    GraggBulirschStoer ref_stepper({.max_columns = 6, .rtol = 1e-12, .first_step_s = 1e-7});
+    // Reference: dop853 at rtol 1e-13, explicit and so independent of the implicit methods'
+    // Jacobian and linear algebra, and with an error estimate made of increments, which rounding
+    // of the absolute positions does not reach. Checked against seulex (12 lines) at rtol 1e-11,
+    // gbs (6 lines) at rtol 1e-12 and richardson_euler (3 extrapolations) at a quarter of its
+    // stable step; the table's first rows give their distances. dop853 at rtol 1e-12 and 1e-14
+    // lie within 1e-12 (N = 40) and 7e-12 (N = 160) of it, seulex within 2e-12 and 1e-11. gbs at
+    // 1e-12, the reference of earlier versions, lies 9e-12 and 3e-11 off all of them: its
+    // tableau extrapolates absolute positions (metres), whose rounding the high lines amplify.
+    DormandPrince853 ref_stepper({.rtol = 1e-13, .first_step_s = 1e-7});
     const Trajectory ref = run_own(ref_stepper, *web->frozen, y0, t_out);
+    const std::string vs_ref = "vs dop853 1e-13";
     auto errors = [&](const std::vector<Eigen::VectorXd>& states, Row& row) {
         row.err_eps = 0;
         for (std::size_t i = 0; i < states.size(); ++i)
@@ -214,53 +261,68 @@ std::vector<Row> scenario_a(int nodes) {
         row.err_phi_deg = -1;
     };
     std::vector<Row> rows;
-    {
-        RichardsonEuler check(3, 0.25 * dt_auto);
-        const Trajectory tr = run_own(check, *web->frozen, y0, t_out);
-        Row row{"reference check: richardson_euler m=3", 0.25 * dt_auto, tr.wall_s, tr.rhs, 0, tr.steps, 0, 0, 0, "vs gbs 1e-12"};
-        errors(tr.states, row);
+    auto add = [&](const std::string& method, double tol, const OwnRun& r, const std::string& note) {
+        Row row{method, tol, r.wall_s, r.tr.rhs, r.tr.jac, r.tr.steps, 0, 0, 0, note};
+        errors(r.tr.states, row);
         rows.push_back(row);
+    };
+    auto rejected = [](const OwnRun& r) { return "rejected " + std::to_string(r.rejected); };
+    {
+        const OwnRun r = run_own_timed([&] { return RichardsonEuler(3, 0.25 * dt_auto); }, *web->frozen, y0, t_out);
+        add("reference check: richardson_euler m=3", 0.25 * dt_auto, r, vs_ref);
     }
     {
-        LinearImplicitExtrapolation check({.max_lines = 12, .rtol = 1e-11, .first_step_s = 1e-6});
-        const Trajectory tr = run_own(check, *web->frozen, y0, t_out);
-        Row row{"reference check: seulex k<=12", 1e-11, tr.wall_s, tr.rhs, tr.jac, tr.steps, 0, 0, 0, "vs gbs 1e-12"};
-        errors(tr.states, row);
-        rows.push_back(row);
+        const OwnRun r = run_own_timed(
+            [] { return LinearImplicitExtrapolation({.max_lines = 12, .rtol = 1e-11, .first_step_s = 1e-6}); },
+            *web->frozen, y0, t_out);
+        add("reference check: seulex k<=12", 1e-11, r, vs_ref);
+    }
+    {
+        const OwnRun r = run_own_timed(
+            [] { return GraggBulirschStoer({.max_columns = 6, .rtol = 1e-12, .first_step_s = 1e-7}); }, *web->frozen,
+            y0, t_out);
+        add("reference check: gbs k<=6", 1e-12, r, vs_ref);
+    }
+    {
+        const OwnRun r = run_own_timed([] { return DormandPrince853({.rtol = 1e-12, .first_step_s = 1e-7}); },
+                                       *web->frozen, y0, t_out);
+        add("reference check: dop853", 1e-12, r, vs_ref + " (its own convergence)");
     }
     for (double factor : {1.0, 0.5}) {
-        RichardsonEuler re(2, factor * dt_auto);
-        const Trajectory tr = run_own(re, *web->frozen, y0, t_out);
-        Row row{"richardson_euler m=2", factor * dt_auto, tr.wall_s, tr.rhs, 0, tr.steps, 0, 0, 0, ""};
-        errors(tr.states, row);
-        rows.push_back(row);
+        const OwnRun r = run_own_timed([&] { return RichardsonEuler(2, factor * dt_auto); }, *web->frozen, y0, t_out);
+        add("richardson_euler m=2", factor * dt_auto, r, "");
     }
     // seulex as every run uses it (order control up to 10 lines, the web's analytic Jacobian),
     // and as it was before both: fixed order 4 with the banded differences of the derivative
     // (24 calls per Jacobian).
     for (bool before : {false, true})
         for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
-            LinearImplicitExtrapolation se(before ? LinearImplicitExtrapolation::Options{.max_lines = 4, .rtol = rtol, .first_step_s = 1e-6, .fixed_order = true}
-                                                  : LinearImplicitExtrapolation::Options{.max_lines = 10, .rtol = rtol, .first_step_s = 1e-6});
-            se.use_differenced_jacobian(before);
-            const Trajectory tr = run_own(se, *web->frozen, y0, t_out);
-            Row row{before ? "seulex k=4 fixed, differenced J" : "seulex k<=10", rtol, tr.wall_s, tr.rhs, tr.jac, tr.steps, 0, 0, 0, ""};
-            errors(tr.states, row);
-            rows.push_back(row);
+            const OwnRun r = run_own_timed(
+                [&] {
+                    LinearImplicitExtrapolation se(
+                        before ? LinearImplicitExtrapolation::Options{.max_lines = 4, .rtol = rtol, .first_step_s = 1e-6, .fixed_order = true}
+                               : LinearImplicitExtrapolation::Options{.max_lines = 10, .rtol = rtol, .first_step_s = 1e-6});
+                    se.use_differenced_jacobian(before);
+                    return se;
+                },
+                *web->frozen, y0, t_out);
+            add(before ? "seulex k=4 fixed, differenced J" : "seulex k<=10", rtol, r, "");
         }
     for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
-        GraggBulirschStoer gbs({.max_columns = 4, .rtol = rtol, .first_step_s = 1e-6});
-        const Trajectory tr = run_own(gbs, *web->frozen, y0, t_out);
-        Row row{"gbs k<=4", rtol, tr.wall_s, tr.rhs, 0, tr.steps, 0, 0, 0, "rejected " + std::to_string(gbs.rejected_steps())};
-        errors(tr.states, row);
-        rows.push_back(row);
+        const OwnRun r = run_own_timed(
+            [&] { return GraggBulirschStoer({.max_columns = 4, .rtol = rtol, .first_step_s = 1e-6}); }, *web->frozen,
+            y0, t_out);
+        add("gbs k<=4", rtol, r, rejected(r));
     }
     for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
-        RungeKuttaChebyshev rkc({.rtol = rtol, .first_step_s = 1e-6});
-        const Trajectory tr = run_own(rkc, *web->frozen, y0, t_out);
-        Row row{"rkc", rtol, tr.wall_s, tr.rhs, 0, tr.steps, 0, 0, 0, "rejected " + std::to_string(rkc.rejected_steps())};
-        errors(tr.states, row);
-        rows.push_back(row);
+        const OwnRun r = run_own_timed([&] { return DormandPrince853({.rtol = rtol, .first_step_s = 1e-6}); },
+                                       *web->frozen, y0, t_out);
+        add("dop853", rtol, r, rejected(r));
+    }
+    for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
+        const OwnRun r = run_own_timed([&] { return RungeKuttaChebyshev({.rtol = rtol, .first_step_s = 1e-6}); },
+                                       *web->frozen, y0, t_out);
+        add("rkc", rtol, r, rejected(r));
     }
 #ifdef OPENDRAW_HAVE_PEERS
     for (const std::string& method : peer_methods()) {
@@ -269,7 +331,7 @@ std::vector<Row> scenario_a(int nodes) {
             // rosenbrock4's dense LU takes minutes there below 1e-8.
             if (nodes > 80 && (method == "odeint_dopri5" || method == "odeint_bulirsch_stoer") && rtol < 1e-6) continue;
             if (nodes > 80 && method == "odeint_rosenbrock4" && rtol < 1e-8) continue;
-            const PeerRun pr = run_peer(method, *web->frozen, 0.0, y0, t_out, rtol);
+            const PeerRun pr = median_timed([&] { return run_peer(method, *web->frozen, 0.0, y0, t_out, rtol); });
             Row row{method, rtol, pr.wall_s, pr.rhs, pr.jacobians, pr.steps, -1, -1, -1, pr.error};
             if (pr.error.empty()) errors(pr.at_outputs, row);
             rows.push_back(row);

@@ -76,6 +76,11 @@ TEST(Stress, AdaptiveStepperNeverDivergesOnPhysicalParameters) {
 // it must not diverge either. N = 640 and N = 160 at nu = 100 need steps of nanoseconds (minutes).
 TEST(Stress, GbsNeverDivergesOnPhysicalParameters) { expect_never_diverges(IntegratorKind::gbs, {10, 40, 160}, true); }
 
+// dop853 is explicit too, with the same cap on its step (its own stability interval), and the same grid.
+TEST(Stress, Dop853NeverDivergesOnPhysicalParameters) {
+    expect_never_diverges(IntegratorKind::dop853, {10, 40, 160}, true);
+}
+
 // rkc's stage count grows with the spectral radius (s ~ sqrt(h rho)), so it covers the whole grid.
 TEST(Stress, RkcNeverDivergesOnPhysicalParameters) {
     expect_never_diverges(IntegratorKind::rkc, {10, 40, 160, 640}, false);

@@ -131,6 +131,7 @@ double GraggBulirschStoer::stable_step(int j) const {
 
 Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::VectorXd& y, const Eigen::VectorXd& f0,
                                          double dt_max) {
+    end_derivative_ = false;
     // The scales are the components' natural sizes (a0 and v2 on the web), which change only
     // with the layout, i.e. the state's size: fetching them only then keeps steps allocation-free.
     const bool new_layout = scales_.size() != y.size();
@@ -209,7 +210,7 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
             }
             first_ = false;
             sys.derivative(t + H, T_[0], f1_);
-            ++rhs_;
+            const long rhs_at_end = ++rhs_;
             if (const double s_end = event_in_step(sys, t, H, y, f0, T_[0], f1_, inside_, f_, rhs_); s_end > 0.0) {
                 // Located on the interpolant, then refined with steps of line kc itself (T_{kc,kc}).
                 double slope = 0.0;
@@ -229,6 +230,7 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
                 return {s * H, holds};
             }
             y = T_[0];
+            end_derivative_ = rhs_ == rhs_at_end;  // no derivative call inside the step since f1 (event_in_step)
             return {H, false};
         }
         ++rejected_;

@@ -31,6 +31,7 @@ public:
     explicit GraggBulirschStoer(const Options& options);
 
     Result step(OdeSystem& sys, double t, Eigen::VectorXd& y, const Eigen::VectorXd& f0, double dt_max) override;
+    const Eigen::VectorXd* derivative_at_end() const override { return end_derivative_ ? &f1_ : nullptr; }
     long rhs_evaluations() const override { return rhs_; }
     long rejected_steps() const override { return rejected_; }
     // Line the order control aims at for the next step (its T_{k,k} has order 2k).
@@ -57,6 +58,7 @@ private:
     double rho_ = 0.0;
     bool first_ = true;
     long rhs_ = 0, rejected_ = 0;
+    bool end_derivative_ = false;  // f1_ is the derivative at the state the last step handed back
     std::vector<int> n_;        // n_j, 1-based (n_[0] unused)
     std::vector<double> work_;  // A_j: derivative calls for lines 1..j, f0 and f1 included
     std::vector<double> hh_, w_;

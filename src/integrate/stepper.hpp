@@ -19,6 +19,12 @@ public:
     // f0 holds the derivative at (t, y). dt_max is the distance to the next output instant or
     // input discontinuity; an adaptive stepper takes less when its error control asks for it.
     virtual Result step(OdeSystem& sys, double t, Eigen::VectorXd& y, const Eigen::VectorXd& f0, double dt_max) = 0;
+    // The derivative at the state the last step handed back, when that step's last derivative()
+    // call was there (the explicit steppers evaluate it for their event check), else nullptr.
+    // The caller may take it instead of a call of its own: the system then also describes that
+    // state (event_pending()), as after the caller's call. It was taken at t + dt_taken, which
+    // the caller may round to its output instant: a difference of an ulp in t.
+    virtual const Eigen::VectorXd* derivative_at_end() const { return nullptr; }
     virtual long rhs_evaluations() const = 0;
     virtual long jacobian_evaluations() const { return 0; }
     virtual long rejected_steps() const { return 0; }

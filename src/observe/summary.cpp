@@ -45,6 +45,7 @@ std::string integrator_name(IntegratorKind kind) {
         case IntegratorKind::seulex: return "seulex";
         case IntegratorKind::gbs: return "gbs";
         case IntegratorKind::rkc: return "rkc";
+        case IntegratorKind::dop853: return "dop853";
     }
     return "unknown";
 }
@@ -73,7 +74,9 @@ std::string open_draw_summary_json(const Scene& scene, const RunResult& r) {
         j.number("macro_step_s", r.macro_step_s);
     } else {
         j.number("rtol", scene.numerics.rtol);
-        if (scene.numerics.integrator != IntegratorKind::rkc) j.integer("stages", scene.numerics.effective_stages());
+        const IntegratorKind kind = scene.numerics.integrator;
+        if (kind == IntegratorKind::gbs || kind == IntegratorKind::seulex)
+            j.integer("stages", scene.numerics.effective_stages());
         j.integer("jacobian_evaluations", r.jacobian_evaluations);
         j.integer("rejected_steps", r.rejected_steps);
     }

@@ -9,7 +9,7 @@
 namespace opendraw {
 
 enum class Experiment { open_draw, buckling };
-enum class IntegratorKind { richardson_euler, seulex, gbs, rkc };
+enum class IntegratorKind { richardson_euler, seulex, gbs, rkc, dop853 };
 
 // Time envelope of a perturbation (Sec 3.3, Fig 13/15): 0 before start_s, ramps in over ramp_s,
 // stays at 1 until start_s + duration_s, ramps out over ramp_s, 0 afterwards.

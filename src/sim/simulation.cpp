@@ -9,6 +9,7 @@
 #include <string>
 #include <memory>
 
+#include "integrate/dormand_prince_853.hpp"
 #include "integrate/gragg_bulirsch_stoer.hpp"
 #include "integrate/linear_implicit_extrapolation.hpp"
 #include "integrate/richardson_euler.hpp"
@@ -111,6 +112,10 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
         case IntegratorKind::rkc:
             stepper = std::make_unique<RungeKuttaChebyshev>(
                 RungeKuttaChebyshev::Options{.rtol = scene.numerics.rtol, .first_step_s = first_step_s});
+            break;
+        case IntegratorKind::dop853:
+            stepper = std::make_unique<DormandPrince853>(
+                DormandPrince853::Options{.rtol = scene.numerics.rtol, .first_step_s = first_step_s});
             break;
     }
     const std::vector<double> breakpoints = input_breakpoints(scene);
@@ -242,8 +247,12 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
         state.roll2_angle_rad += model.v2_at(t_mid) / model.r2 * (t_next - t);
         t = t_next;
         state.t = t;
-        sys.derivative(t, state.y, f0);
-        ++rhs_outside;
+        if (const Eigen::VectorXd* f_end = r.cut_at_event ? nullptr : stepper->derivative_at_end()) {
+            f0 = *f_end;
+        } else {
+            sys.derivative(t, state.y, f0);
+            ++rhs_outside;
+        }
         ++result.steps;
         if ((result.steps & 1023) == 0) progress.update(t);
     }

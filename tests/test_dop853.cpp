@@ -1,0 +1,171 @@
+// The Dormand-Prince 8(5,3) stepper (numerics.integrator: dop853): order 8 and tolerance
+// proportionality on a problem with a closed-form solution, stability-bound steps on a stiff
+// one, event location at the method's accuracy, and the open draw through events.
+#include <gtest/gtest.h>
+#include <unistd.h>  // getpid
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "integrate/dormand_prince_853.hpp"
+#include "scene/loader.hpp"
+#include "sim/simulation.hpp"
+#include "steady_state_analysis.hpp"
+#include "stepper_fixtures.hpp"
+
+using namespace opendraw;
+using namespace opendraw::testing;
+
+namespace {
+
+struct Outcome {
+    double error;
+    int steps;
+    long rhs, rejected;
+};
+
+// Integrates the damped oscillator to T with steps of at most dt_max; max-norm error at T.
+Outcome integrate(DormandPrince853& stepper, DampedOscillator& sys, double T, double dt_max) {
+    Eigen::VectorXd y(2), f;
+    y << 1.0, 0.0;
+    double t = 0.0;
+    int steps = 0;
+    while (t < T) {
+        sys.derivative(t, y, f);
+        const double dt = stepper.step(sys, t, y, f, std::min(dt_max, T - t)).dt_taken;
+        t = T - t - dt < 1e-14 ? T : t + dt;
+        ++steps;
+    }
+    return {(y - Eigen::VectorXd(sys.exact(T))).lpNorm<Eigen::Infinity>(), steps, stepper.rhs_evaluations(),
+            stepper.rejected_steps()};
+}
+
+}  // namespace
+
+// Every coefficient of the tableau enters the 8th-order conditions: one mistyped digit shows as
+// an order of at most 7 here.
+TEST(Dop853, FixedStepsHaveOrder8) {
+    auto error = [](int n) {
+        DampedOscillator sys(0.05);
+        // rtol 1e10: every step is accepted, so every step is exactly dt_max.
+        DormandPrince853 stepper({.rtol = 1e10, .first_step_s = 1.0});
+        const Outcome r = integrate(stepper, sys, 1.0, 1.0 / n);
+        EXPECT_EQ(r.steps, n);
+        EXPECT_EQ(r.rejected, 0);
+        EXPECT_LE(r.rhs, 13L * n + 20) << "11 stages, f at the end, one power iteration (20 at the start)";
+        return r.error;
+    };
+    // Step counts with both errors well above rounding and in the asymptotic range.
+    const double e1 = error(6), e2 = error(12);
+    const double p = std::log2(e1 / e2);
+    std::printf("errors %.3e %.3e, observed order %.2f (theory 8)\n", e1, e2, p);
+    EXPECT_NEAR(p, 8.0, 0.35);
+}
+
+TEST(Dop853, GlobalErrorFollowsTheTolerance) {
+    // Five periods; the state scales are 1, so rtol bounds the RMS local error of (x, v) per step.
+    double previous = 0.0, loosest = 0.0;
+    for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
+        DampedOscillator sys(0.05);
+        DormandPrince853 stepper({.rtol = rtol, .first_step_s = 0.01});
+        const Outcome r = integrate(stepper, sys, 5.0, 5.0);
+        std::printf("rtol %.0e: %d steps, %ld RHS, %ld rejected, error %.2e (%.2f rtol)\n", rtol, r.steps, r.rhs,
+                    r.rejected, r.error, r.error / rtol);
+        // Global error over five periods within 10 rtol (the max over x and v, |v| up to 2 pi).
+        EXPECT_LT(r.error, 10 * rtol);
+        if (previous > 0) {
+            EXPECT_LT(r.error, previous / 10) << "two decades of rtol must buy at least one";
+        }
+        if (loosest == 0.0) loosest = r.error;
+        previous = r.error;
+    }
+    EXPECT_LT(previous, loosest / 1e4) << "rtol 1e-4 -> 1e-10 must reduce the error 1e4 times";
+}
+
+TEST(Dop853, CopesWithStabilityBoundStepsOnAStiffProblem) {
+    // lambda = 1e4: accuracy alone would allow steps of ~0.1 s, stability only ~6e-4 s.
+    const double limit = DormandPrince853::real_stability_limit();
+    std::printf("real stability interval [-%.3f, 0]\n", limit);
+    // Wider than dopri5's 3.3 and, for 12 stages of order 8, far below the 2 s^2 = 288 of a
+    // first-order Chebyshev method with as many.
+    EXPECT_GT(limit, 3.3);
+    EXPECT_LT(limit, 12.0);
+    for (double rtol : {1e-4, 1e-7, 1e-10}) {
+        ProtheroRobinson sys(1e4);
+        DormandPrince853 stepper({.rtol = rtol, .first_step_s = 0.1});
+        Eigen::VectorXd y(1), f;
+        y[0] = 1.0;
+        double t = 0.0;
+        int steps = 0;
+        while (t < 1.0) {
+            sys.derivative(t, y, f);
+            t += stepper.step(sys, t, y, f, 1.0 - t).dt_taken;
+            ++steps;
+        }
+        const double err = std::abs(y[0] - std::cos(t));
+        std::printf("rtol %.0e: %d steps (lambda H %.2f), %ld rejected, %ld RHS, error %.2e\n", rtol, steps,
+                    sys.lambda * t / steps, stepper.rejected_steps(), stepper.rhs_evaluations(), err);
+        EXPECT_NEAR(stepper.stiffness(), sys.lambda, 1e-3 * sys.lambda);
+        EXPECT_LT(err, 10 * rtol);
+        // A stable step never exceeds the interval, and the cap keeps the error control from
+        // probing past it: few rejections, and (where accuracy allows longer ones) steps near the bound.
+        EXPECT_GT(steps, sys.lambda / limit);
+        EXPECT_LE(stepper.rejected_steps(), steps / 100);
+        if (rtol >= 1e-7) {
+            EXPECT_LT(steps, 1.2 * sys.lambda / limit);
+        }
+    }
+}
+
+TEST(Dop853, AgreesWithTheReferenceSchemeThroughAttachEvents) {
+    expect_agreement_through_attach_events(IntegratorKind::dop853, "dop853");
+}
+
+// Issue 4, deliverable 3: the event is placed at the method's accuracy, not the cubic Hermite
+// interpolant's (over steps of ~0.5 here).
+TEST(Dop853, LocatesAnEventAtTheMethodsAccuracy) {
+    for (double rtol : {1e-6, 1e-8, 1e-10}) {
+        DormandPrince853 stepper({.rtol = rtol, .first_step_s = 0.1});
+        expect_crossing_at_method_accuracy(stepper, rtol, 30.0 * rtol);
+    }
+}
+
+// A tiny dt_max is no collapse: the run loop asks for one when an event lands just before an output instant.
+TEST(Dop853, TakesATinyStepWhenOnlyThatIsLeftBeforeAnOutput) {
+    DormandPrince853 stepper({.rtol = 1e-6, .first_step_s = 0.1});
+    OscillatorCrossing sys;
+    Eigen::VectorXd y(2), f;
+    y << 1.0, 0.0;
+    sys.derivative(0.0, y, f);
+    Stepper::Result r{};
+    ASSERT_NO_THROW(r = stepper.step(sys, 0.0, y, f, 1e-16));
+    EXPECT_EQ(r.dt_taken, 1e-16);
+    EXPECT_FALSE(r.cut_at_event);
+    sys.derivative(1e-16, y, f);
+    EXPECT_GT(stepper.step(sys, 1e-16, y, f, 10.0).dt_taken, 1e-3) << "the step size recovers at once";
+}
+
+// Fig 8 (top) and Fig 9 at N = 40 through dop853 (rtol 1e-6), events located on its interpolant.
+TEST(Dop853, SteadyStateFig8_N40) { opendraw::testing::check_fig8_steady_state(40, IntegratorKind::dop853); }
+
+TEST(Dop853, SceneKeySelectsItAndRefusesStages) {
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("opendraw_dop853_" + std::to_string(getpid()) + ".yaml");
+    std::ofstream(path) << "numerics: {integrator: dop853, rtol: 1e-9}\n";
+    const Scene s = load_scene(path.string());
+    EXPECT_EQ(s.numerics.integrator, IntegratorKind::dop853);
+    EXPECT_EQ(s.numerics.rtol, 1e-9);
+    std::ofstream(path) << "numerics: {integrator: dop853, stages: 6}\n";
+    try {
+        load_scene(path.string());
+        ADD_FAILURE() << "numerics.stages must be refused for dop853";
+    } catch (const std::exception& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("numerics.stages"), std::string::npos) << what;
+        EXPECT_NE(what.find("dop853"), std::string::npos) << what;
+    }
+    std::filesystem::remove(path);
+}
