@@ -265,6 +265,7 @@ void LinearImplicitExtrapolation::compute_jacobian(OdeSystem& sys, double t, con
 
 Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eigen::VectorXd& y,
                                                   const Eigen::VectorXd& f0, double dt_max) {
+    end_derivative_ = false;
     scales_ = sys.state_scales(y);
     coupling_start_ = nullptr;  // a new f0 and f_t
     dt_max = std::min(dt_max, sys.max_step_s());  // the system's events' resolution
@@ -357,7 +358,7 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
             first_ = false;
             end_ = y + T_[0];
             sys.derivative(t + H, end_, f1_);
-            ++rhs_;
+            const long rhs_at_end = ++rhs_;
             // An event may also hold inside a long step only (a node grazing roll 2 and leaving
             // it before the step's end): the system checks the step's path for one.
             const double s_end = event_in_step(sys, t, H, y, f0, end_, f1_, inside_, work_f_, rhs_);
@@ -407,6 +408,7 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
                 return {s * H, holds};
             }
             y = end_;
+            end_derivative_ = rhs_ == rhs_at_end;  // no derivative call inside the step since f1 (event_in_step)
             return {H, false};
         }
         ++rejected_;

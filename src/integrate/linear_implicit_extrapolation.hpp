@@ -27,6 +27,7 @@ public:
     explicit LinearImplicitExtrapolation(const Options& options);
 
     Result step(OdeSystem& sys, double t, Eigen::VectorXd& y, const Eigen::VectorXd& f0, double dt_max) override;
+    const Eigen::VectorXd* derivative_at_end() const override { return end_derivative_ ? &f1_ : nullptr; }
     long rhs_evaluations() const override { return rhs_; }
     long jacobian_evaluations() const override { return jacobians_; }
     long rejected_steps() const override { return rejected_; }
@@ -69,6 +70,7 @@ private:
     bool first_ = true;
     bool time_dependent_ = true;  // the system's, this step: f_t_ holds df/dt (else it is not used)
     long rhs_ = 0, jacobians_ = 0, rejected_ = 0;
+    bool end_derivative_ = false;  // f1_ is the derivative at the state the last step handed back
     std::vector<double> work_;  // A_j: cost of lines 1..j in derivative calls (linear algebra included)
     std::vector<double> hh_, w_;
     std::vector<double> err_;  // each line's estimate in the last attempt
