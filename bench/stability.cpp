@@ -51,8 +51,8 @@ Scene grid_scene(int nodes, double nu, double speed_m_per_min, double end_s) {
 // nodes exceed this (about 10 s of one core) is skipped, and the table says so with the count.
 constexpr double kMaxExplicitNodeSteps = 5e7;
 
-// Stability-bound steps of a run, from richardson_euler's automatic step. gbs's are of the same
-// order: both are set by the chain's fastest decay rate, 4 nu / a0^2 + 2 sqrt(E/rho) / a0.
+// Stability-bound steps of a run, from richardson_euler's automatic step. gbs's and dop853's are of the same
+// order: all are set by the chain's fastest decay rate, 4 nu / a0^2 + 2 sqrt(E/rho) / a0.
 double explicit_steps_estimate(const Scene& s) { return s.time.end_s / auto_macro_step(s); }
 
 struct Counts {
@@ -80,7 +80,8 @@ void grid(IntegratorKind kind, double rtol, const std::vector<int>& node_counts,
                                 needed);
                     continue;
                 }
-                const bool explicit_scheme = kind == IntegratorKind::gbs || kind == IntegratorKind::richardson_euler;
+                const bool explicit_scheme = kind == IntegratorKind::gbs || kind == IntegratorKind::dop853 ||
+                                             kind == IntegratorKind::richardson_euler;
                 if (explicit_scheme && explicit_steps_estimate(s) * n > kMaxExplicitNodeSteps) {
                     ++c.skipped;
                     std::printf("| %d | %g | %g | skipped: about %.1e stability-bound steps | | | | | | |\n", n, nu, v,
@@ -144,6 +145,7 @@ int main(int argc, char** argv) {
                                          {IntegratorKind::seulex, 1e-3},
                                          {IntegratorKind::rkc, 1e-5},
                                          {IntegratorKind::gbs, 1e-5},
+                                         {IntegratorKind::dop853, 1e-5},
                                          {IntegratorKind::richardson_euler, 0}};
         std::vector<std::pair<std::string, Counts>> summary;
         for (const Case& k : cases) {

@@ -1,7 +1,9 @@
 // Work-precision benchmark (issue 4): wall time against error for each integrator and
 // tolerance, side by side in one process.
 //   (a) a settled web with its node count frozen (no events), 10 ms, N = 40 and N = 160;
-//       the library peers (Boost odeint, SUNDIALS CVODE) run here when built with OPENDRAW_PEERS;
+//       the library peers (Boost odeint, SUNDIALS CVODE) run here when built with OPENDRAW_PEERS,
+//       and each peer point is set against the fastest of our runs at its accuracy or better
+//       (with runs at the rtol interpolated to its error);
 //   (b) the steady state with release and attach events, 0.1 s from the settled web; with the
 //       peers, CVODE with its root finding on the event conditions (odeint locates no events);
 //   (c) the Fig 13 transient, 30 s at N = 40 (only with the argument "c": minutes).
@@ -12,7 +14,7 @@
 // at 1e-9 s (about 30 min), where its attach times all lie closer to the reference's than the
 // reference's nearest attach to a sample instant (1.9e-8 s). "t" alternates the default and
 // richardson_euler at 1/12 of its stable step (the cheapest that meets (b)'s accuracy at N = 160)
-// three times, seulex's time the mean of eight runs around each (about 7 min), for the target's
+// three times, seulex's time the mean of eight runs around each (about 9 min), for the target's
 // ratio on a host whose speed drifts.
 // Prints markdown tables and writes work_precision_<scenario>.png (error against wall time).
 #include <cairo.h>
@@ -21,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <string>
 #include <utility>
@@ -227,7 +230,27 @@ OwnRun run_own_timed(Make make, OdeSystem& sys, const Eigen::VectorXd& y0, const
     });
 }
 
-std::vector<Row> scenario_a(int nodes) {
+struct ScenarioA {
+    std::vector<Row> rows;
+    // Each peer point with the fastest of our rows at its accuracy or better (method empty: none).
+    std::vector<std::pair<Row, Row>> matches;
+};
+
+void print_matches(const std::string& title, const std::vector<std::pair<Row, Row>>& matches) {
+    std::printf("\n### %s\n\n| peer | rtol | wall s | max err eps_T | opendraw | rtol | wall s | max err eps_T | peer time / opendraw time |\n"
+                "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n", title.c_str());
+    for (const auto& [peer, own] : matches) {
+        if (own.method.empty()) {
+            std::printf("| %s | %.0e | %.4f | %.2e | none at this accuracy | | | | |\n", peer.method.c_str(), peer.tol, peer.wall_s, peer.err_eps);
+            continue;
+        }
+        std::printf("| %s | %.0e | %.4f | %.2e | %s | %.3g | %.4f | %.2e | %.2f |\n", peer.method.c_str(), peer.tol,
+                    peer.wall_s, peer.err_eps, own.method.c_str(), own.tol, own.wall_s, own.err_eps, peer.wall_s / own.wall_s);
+    }
+    std::fflush(stdout);
+}
+
+ScenarioA scenario_a(int nodes) {
     auto web = make_frozen_web(nodes);
     std::vector<double> t_out;
     for (int i = 1; i <= 100; ++i) t_out.push_back(i * 1e-4);
@@ -267,6 +290,7 @@ std::vector<Row> scenario_a(int nodes) {
         rows.push_back(row);
     };
     auto rejected = [](const OwnRun& r) { return "rejected " + std::to_string(r.rejected); };
+    std::vector<std::size_t> peer_rows;
     {
         const OwnRun r = run_own_timed([&] { return RichardsonEuler(3, 0.25 * dt_auto); }, *web->frozen, y0, t_out);
         add("reference check: richardson_euler m=3", 0.25 * dt_auto, r, vs_ref);
@@ -308,22 +332,34 @@ std::vector<Row> scenario_a(int nodes) {
                 *web->frozen, y0, t_out);
             add(before ? "seulex k=4 fixed, differenced J" : "seulex k<=10", rtol, r, "");
         }
-    for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
-        const OwnRun r = run_own_timed(
-            [&] { return GraggBulirschStoer({.max_columns = 4, .rtol = rtol, .first_step_s = 1e-6}); }, *web->frozen,
-            y0, t_out);
-        add("gbs k<=4", rtol, r, rejected(r));
-    }
-    for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
-        const OwnRun r = run_own_timed([&] { return DormandPrince853({.rtol = rtol, .first_step_s = 1e-6}); },
-                                       *web->frozen, y0, t_out);
-        add("dop853", rtol, r, rejected(r));
-    }
-    for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
-        const OwnRun r = run_own_timed([&] { return RungeKuttaChebyshev({.rtol = rtol, .first_step_s = 1e-6}); },
-                                       *web->frozen, y0, t_out);
-        add("rkc", rtol, r, rejected(r));
-    }
+    // The adaptive methods as a run uses them, by rtol (the seulex family is the rows above).
+    struct Family {
+        std::string name;
+        std::function<OwnRun(double)> run;
+        std::vector<std::size_t> rows;  // into rows, by rtol as measured
+    };
+    std::vector<Family> families;
+    auto timed = [&](auto make) { return run_own_timed(make, *web->frozen, y0, t_out); };
+    families.push_back({"seulex k<=10", [&](double rtol) {
+                            return timed([&] { return LinearImplicitExtrapolation({.max_lines = 10, .rtol = rtol, .first_step_s = 1e-6}); });
+                        }, {}});
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        if (rows[i].method == "seulex k<=10") families.back().rows.push_back(i);
+    families.push_back({"gbs k<=4", [&](double rtol) {
+                            return timed([&] { return GraggBulirschStoer({.max_columns = 4, .rtol = rtol, .first_step_s = 1e-6}); });
+                        }, {}});
+    families.push_back({"dop853", [&](double rtol) {
+                            return timed([&] { return DormandPrince853({.rtol = rtol, .first_step_s = 1e-6}); });
+                        }, {}});
+    families.push_back({"rkc", [&](double rtol) {
+                            return timed([&] { return RungeKuttaChebyshev({.rtol = rtol, .first_step_s = 1e-6}); });
+                        }, {}});
+    for (std::size_t f = 1; f < families.size(); ++f)
+        for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
+            const OwnRun r = families[f].run(rtol);
+            add(families[f].name, rtol, r, rejected(r));
+            families[f].rows.push_back(rows.size() - 1);
+        }
 #ifdef OPENDRAW_HAVE_PEERS
     for (const std::string& method : peer_methods()) {
         for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
@@ -335,10 +371,57 @@ std::vector<Row> scenario_a(int nodes) {
             Row row{method, rtol, pr.wall_s, pr.rhs, pr.jacobians, pr.steps, -1, -1, -1, pr.error};
             if (pr.error.empty()) errors(pr.at_outputs, row);
             rows.push_back(row);
+            if (pr.error.empty()) peer_rows.push_back(rows.size() - 1);
         }
     }
 #endif
-    return rows;
+    // The target's test, each peer point against opendraw at its accuracy: the fastest own run
+    // whose eps_T error is at most the peer's. Besides the rows above, each family is run at the
+    // rtol that its two rows around the peer's error give by log-log interpolation (once more
+    // from the run's own error if that one misses), so that the comparison is at equal accuracy
+    // and not at whichever rtol grid the table has. Those runs are rows of the table too.
+    auto matched_run = [&](Family& fam, double target_err, const std::string& peer_name) -> long {
+        std::vector<std::pair<double, double>> pts;  // (rtol, err), by rtol descending
+        for (std::size_t i : fam.rows) pts.push_back({rows[i].tol, rows[i].err_eps});
+        std::sort(pts.begin(), pts.end(), [](auto& a, auto& b) { return a.first > b.first; });
+        for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+            auto [r0, e0] = pts[i];
+            auto [r1, e1] = pts[i + 1];
+            if (!(e0 > target_err && e1 <= target_err && e1 > 0.0)) continue;
+            for (int attempt = 0; attempt < 2; ++attempt) {
+                const double rtol = std::exp(std::log(r0) + (std::log(target_err) - std::log(e0)) *
+                                                                (std::log(r1) - std::log(r0)) / (std::log(e1) - std::log(e0)));
+                const OwnRun r = fam.run(rtol);
+                add(fam.name, rtol, r, "rtol matched to " + peer_name + "'s error");
+                fam.rows.push_back(rows.size() - 1);
+                const double e = rows.back().err_eps;
+                if (e <= target_err) return static_cast<long>(rows.size() - 1);
+                r0 = rtol, e0 = e;  // it missed: the next try from this run and the tighter row
+            }
+            return -1;
+        }
+        return -1;
+    };
+    std::vector<std::pair<Row, Row>> matches;
+    for (std::size_t p : peer_rows) {
+        const Row peer = rows[p];
+        long best = -1;
+        auto consider = [&](long i) {
+            if (i >= 0 && rows[i].err_eps <= peer.err_eps && (best < 0 || rows[i].wall_s < rows[best].wall_s)) best = i;
+        };
+        for (const Family& fam : families)
+            for (std::size_t i : fam.rows) consider(static_cast<long>(i));
+        char name[64];
+        std::snprintf(name, sizeof name, "%s %.0e", peer.method.c_str(), peer.tol);
+        for (Family& fam : families) {
+            bool dominated = false;
+            for (std::size_t i : fam.rows)
+                dominated = dominated || (rows[i].err_eps <= peer.err_eps && rows[i].wall_s < peer.wall_s);
+            if (!dominated) consider(matched_run(fam, peer.err_eps, name));
+        }
+        matches.push_back({peer, best >= 0 ? rows[best] : Row{}});
+    }
+    return {rows, matches};
 }
 
 // ---- (b), (c): full runs with events --------------------------------------------------------
@@ -465,7 +548,8 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
         s.numerics.rtol = rtol;
         rows.push_back(compare("seulex k<=10, differenced J", rtol, full_run(s, &start, true), ref));
     }
-    for (const auto& [kind, name] : {std::pair{IntegratorKind::gbs, "gbs k<=4"}, std::pair{IntegratorKind::rkc, "rkc"}}) {
+    for (const auto& [kind, name] : {std::pair{IntegratorKind::gbs, "gbs k<=4"}, std::pair{IntegratorKind::dop853, "dop853"},
+                                      std::pair{IntegratorKind::rkc, "rkc"}}) {
         Scene e = scene;
         e.numerics.integrator = kind;
         e.numerics.stages = 4;
@@ -590,6 +674,7 @@ std::vector<Row> scenario_c() {
         add("richardson_euler m=2", re.result.macro_step_s, re);
     }
     for (double rtol : {1e-5, 1e-6, 1e-7}) add("gbs k<=4", rtol, full_run(adaptive(IntegratorKind::gbs, 4, rtol)));
+    add("dop853", 1e-5, full_run(adaptive(IntegratorKind::dop853, 4, 1e-5)));  // stability-bound: rtol barely matters
     for (double rtol : {1e-6, 1e-8}) add("rkc", rtol, full_run(adaptive(IntegratorKind::rkc, 4, rtol)));
     for (double rtol : {1e-5, 1e-6}) add("seulex k<=10", rtol, full_run(adaptive(IntegratorKind::seulex, 10, rtol)));
     return rows;
@@ -603,9 +688,11 @@ int main(int argc, char** argv) {
     if (which.find('a') != std::string::npos) {
         for (int n : {40, 160}) {
             if (which.find("40") != std::string::npos && n != 40) continue;
-            const auto rows = scenario_a(n);
-            print_table("(a) frozen node count, 10 ms, N = " + std::to_string(n), rows);
-            plot("work_precision_a_N" + std::to_string(n) + ".png", "(a) frozen web, 10 ms, N = " + std::to_string(n), rows);
+            const ScenarioA a = scenario_a(n);
+            print_table("(a) frozen node count, 10 ms, N = " + std::to_string(n), a.rows);
+            print_matches("(a) N = " + std::to_string(n) + ": each peer point against the fastest opendraw run at its accuracy or better",
+                          a.matches);
+            plot("work_precision_a_N" + std::to_string(n) + ".png", "(a) frozen web, 10 ms, N = " + std::to_string(n), a.rows);
         }
     }
     if (which.find('b') != std::string::npos) {
