@@ -20,7 +20,7 @@ public:
     // input discontinuity; an adaptive stepper takes less when its error control asks for it.
     virtual Result step(OdeSystem& sys, double t, Eigen::VectorXd& y, const Eigen::VectorXd& f0, double dt_max) = 0;
     // The derivative at the state the last step handed back, when that step's last derivative()
-    // call was there (the explicit steppers evaluate it for their event check), else nullptr.
+    // call was there (steppers that evaluate it for their event check), else nullptr.
     // The caller may take it instead of a call of its own: the system then also describes that
     // state (event_pending()), as after the caller's call. It was taken at t + dt_taken, which
     // the caller may round to its output instant: a difference of an ulp in t.

@@ -74,9 +74,7 @@ std::string open_draw_summary_json(const Scene& scene, const RunResult& r) {
         j.number("macro_step_s", r.macro_step_s);
     } else {
         j.number("rtol", scene.numerics.rtol);
-        const IntegratorKind kind = scene.numerics.integrator;
-        if (kind == IntegratorKind::gbs || kind == IntegratorKind::seulex)
-            j.integer("stages", scene.numerics.effective_stages());
+        if (scene.numerics.has_stages()) j.integer("stages", scene.numerics.effective_stages());
         j.integer("jacobian_evaluations", r.jacobian_evaluations);
         j.integer("rejected_steps", r.rejected_steps);
     }

@@ -873,10 +873,7 @@ void Loader::check_relations() {
         fail(where_of("numerics.rtol"), "numerics.rtol",
              "applies to the adaptive integrators (gbs, seulex, rkc, dop853) only, and this scene's integrator is "
              "richardson_euler; valid: drop the key, or choose an adaptive one");
-    // rkc picks its stage count from the spectral radius at every step; dop853 has a fixed tableau.
-    const bool has_stages = scene_.numerics.integrator == IntegratorKind::gbs ||
-                            scene_.numerics.integrator == IntegratorKind::seulex;
-    if (!has_stages && given_.contains("numerics.stages"))
+    if (!scene_.numerics.has_stages() && given_.contains("numerics.stages"))
         fail(where_of("numerics.stages"), "numerics.stages",
              std::string("applies to gbs and seulex only, and this scene's integrator is ") +
                  integrator_key(scene_.numerics.integrator) + "; valid: drop the key, or choose gbs or seulex");

@@ -87,11 +87,14 @@ struct Numerics {
     double macro_step_s = 0.0;  // 0 = chosen from the stability bound (auto)
     double step_safety = 0.8;   // fraction of the stability bound used by auto
     int extrapolations = 2;
-    double rtol = 1e-6;  // gbs, seulex: relative tolerance against a0 (positions), v2 (velocities)
+    double rtol = 1e-6;  // the adaptive integrators: relative tolerance against a0 (positions), v2 (velocities)
     // Tableau lines k_max of gbs (order up to 2 k_max) and seulex (order up to k_max); 0: the
     // integrator's own default (effective_stages()).
     int stages = 0;
     int effective_stages() const { return stages > 0 ? stages : integrator == IntegratorKind::seulex ? 10 : 4; }
+    // Only the extrapolation methods have tableau lines: rkc picks its stage count from the
+    // spectral radius at every step, dop853 has a fixed tableau.
+    bool has_stages() const { return integrator == IntegratorKind::gbs || integrator == IntegratorKind::seulex; }
 };
 
 struct TimeControl {
