@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -45,6 +46,37 @@ struct ProtheroRobinson : OdeSystem {
     BandStructure band_structure() const override { return {{0}, 0, 0}; }
 };
 
+// Steps `sys` from (0, y) to T with steps of at most dt_max, the last one ending at T (a step
+// within 1e-14 of it counts as reaching it); y is left at the end state. Returns the steps taken.
+inline int integrate_to(Stepper& stepper, OdeSystem& sys, Eigen::VectorXd& y, double T,
+                        double dt_max = std::numeric_limits<double>::infinity()) {
+    Eigen::VectorXd f;
+    double t = 0.0;
+    int steps = 0;
+    while (t < T) {
+        sys.derivative(t, y, f);
+        const double dt = stepper.step(sys, t, y, f, std::min(dt_max, T - t)).dt_taken;
+        t = T - t - dt < 1e-14 ? T : t + dt;
+        ++steps;
+    }
+    return steps;
+}
+
+struct OscillatorRun {
+    double error;  // max norm against the closed form at T
+    int steps;
+    long rhs, rejected;
+};
+
+// The damped oscillator from (1, 0) to T with steps of at most dt_max.
+inline OscillatorRun integrate_oscillator(Stepper& stepper, DampedOscillator& sys, double T, double dt_max) {
+    Eigen::VectorXd y(2);
+    y << 1.0, 0.0;
+    const int steps = integrate_to(stepper, sys, y, T, dt_max);
+    return {(y - Eigen::VectorXd(sys.exact(T))).lpNorm<Eigen::Infinity>(), steps, stepper.rhs_evaluations(),
+            stepper.rejected_steps()};
+}
+
 // q'' = -q from q = 1: the event margin 0.5 - q crosses zero at t = pi / 3 exactly.
 struct OscillatorCrossing final : OdeSystem {
     double q = 1.0;
@@ -58,8 +90,6 @@ struct OscillatorCrossing final : OdeSystem {
     BandStructure band_structure() const override { return {{0, 1}, 1, 1}; }
 };
 
-// Steps OscillatorCrossing up to its event: the state handed back must be past the crossing, and
-// the crossing and the state within `tolerance` of the exact ones.
 // The same in the reduced (q, v) form the web uses, where seulex solves for v only.
 struct OscillatorCrossingReduced final : OdeSystem {
     OscillatorCrossing full;
@@ -69,6 +99,8 @@ struct OscillatorCrossingReduced final : OdeSystem {
     SecondOrderStructure second_order_structure() const override { return {{0}, {1}, {}, 0, 0}; }
 };
 
+// Steps OscillatorCrossing (or System) up to its event: the state handed back must be past the
+// crossing, and the crossing and the state within `tolerance` of the exact ones.
 template <class System = OscillatorCrossing>
 void expect_crossing_at_method_accuracy(Stepper& stepper, double rtol, double tolerance) {
     System sys;
@@ -87,6 +119,21 @@ void expect_crossing_at_method_accuracy(Stepper& stepper, double rtol, double to
     EXPECT_LT(y[0], 0.5) << "the state handed back must be past the crossing";
     EXPECT_LT(std::abs(t - std::numbers::pi / 3), tolerance) << rtol;
     EXPECT_LT(std::abs(y[0] - std::cos(t)), tolerance) << rtol;
+}
+
+// A tiny dt_max is no collapse: the run loop asks for one when an event lands just before an
+// output instant (seen: a movie at nu = 30 ended "step size underflow" at a frame time).
+inline void expect_a_tiny_step_is_no_collapse(Stepper& stepper) {
+    OscillatorCrossing sys;
+    Eigen::VectorXd y(2), f;
+    y << 1.0, 0.0;
+    sys.derivative(0.0, y, f);
+    Stepper::Result r{};
+    ASSERT_NO_THROW(r = stepper.step(sys, 0.0, y, f, 1e-16));
+    EXPECT_EQ(r.dt_taken, 1e-16);
+    EXPECT_FALSE(r.cut_at_event);
+    sys.derivative(1e-16, y, f);
+    EXPECT_GT(stepper.step(sys, 1e-16, y, f, 10.0).dt_taken, 1e-3) << "the step size recovers at once";
 }
 
 struct EpsTRecorder final : Observer {

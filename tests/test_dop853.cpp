@@ -19,32 +19,6 @@
 using namespace opendraw;
 using namespace opendraw::testing;
 
-namespace {
-
-struct Outcome {
-    double error;
-    int steps;
-    long rhs, rejected;
-};
-
-// Integrates the damped oscillator to T with steps of at most dt_max; max-norm error at T.
-Outcome integrate(DormandPrince853& stepper, DampedOscillator& sys, double T, double dt_max) {
-    Eigen::VectorXd y(2), f;
-    y << 1.0, 0.0;
-    double t = 0.0;
-    int steps = 0;
-    while (t < T) {
-        sys.derivative(t, y, f);
-        const double dt = stepper.step(sys, t, y, f, std::min(dt_max, T - t)).dt_taken;
-        t = T - t - dt < 1e-14 ? T : t + dt;
-        ++steps;
-    }
-    return {(y - Eigen::VectorXd(sys.exact(T))).lpNorm<Eigen::Infinity>(), steps, stepper.rhs_evaluations(),
-            stepper.rejected_steps()};
-}
-
-}  // namespace
-
 // Every coefficient of the tableau enters the 8th-order conditions: one mistyped digit shows as
 // an order of at most 7 here.
 TEST(Dop853, FixedStepsHaveOrder8) {
@@ -52,7 +26,7 @@ TEST(Dop853, FixedStepsHaveOrder8) {
         DampedOscillator sys(0.05);
         // rtol 1e10: every step is accepted, so every step is exactly dt_max.
         DormandPrince853 stepper({.rtol = 1e10, .first_step_s = 1.0});
-        const Outcome r = integrate(stepper, sys, 1.0, 1.0 / n);
+        const OscillatorRun r = integrate_oscillator(stepper, sys, 1.0, 1.0 / n);
         EXPECT_EQ(r.steps, n);
         EXPECT_EQ(r.rejected, 0);
         EXPECT_LE(r.rhs, 13L * n + 20) << "11 stages, f at the end, one power iteration (20 at the start)";
@@ -71,7 +45,7 @@ TEST(Dop853, GlobalErrorFollowsTheTolerance) {
     for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
         DampedOscillator sys(0.05);
         DormandPrince853 stepper({.rtol = rtol, .first_step_s = 0.01});
-        const Outcome r = integrate(stepper, sys, 5.0, 5.0);
+        const OscillatorRun r = integrate_oscillator(stepper, sys, 5.0, 5.0);
         std::printf("rtol %.0e: %d steps, %ld RHS, %ld rejected, error %.2e (%.2f rtol)\n", rtol, r.steps, r.rhs,
                     r.rejected, r.error, r.error / rtol);
         // Global error over five periods within 10 rtol (the max over x and v, |v| up to 2 pi).
@@ -96,15 +70,9 @@ TEST(Dop853, CopesWithStabilityBoundStepsOnAStiffProblem) {
     for (double rtol : {1e-4, 1e-7, 1e-10}) {
         ProtheroRobinson sys(1e4);
         DormandPrince853 stepper({.rtol = rtol, .first_step_s = 0.1});
-        Eigen::VectorXd y(1), f;
-        y[0] = 1.0;
-        double t = 0.0;
-        int steps = 0;
-        while (t < 1.0) {
-            sys.derivative(t, y, f);
-            t += stepper.step(sys, t, y, f, 1.0 - t).dt_taken;
-            ++steps;
-        }
+        Eigen::VectorXd y = Eigen::VectorXd::Ones(1);
+        const double t = 1.0;
+        const int steps = integrate_to(stepper, sys, y, t);
         const double err = std::abs(y[0] - std::cos(t));
         std::printf("rtol %.0e: %d steps (lambda H %.2f), %ld rejected, %ld RHS, error %.2e\n", rtol, steps,
                     sys.lambda * t / steps, stepper.rejected_steps(), stepper.rhs_evaluations(), err);
@@ -136,16 +104,7 @@ TEST(Dop853, LocatesAnEventAtTheMethodsAccuracy) {
 // A tiny dt_max is no collapse: the run loop asks for one when an event lands just before an output instant.
 TEST(Dop853, TakesATinyStepWhenOnlyThatIsLeftBeforeAnOutput) {
     DormandPrince853 stepper({.rtol = 1e-6, .first_step_s = 0.1});
-    OscillatorCrossing sys;
-    Eigen::VectorXd y(2), f;
-    y << 1.0, 0.0;
-    sys.derivative(0.0, y, f);
-    Stepper::Result r{};
-    ASSERT_NO_THROW(r = stepper.step(sys, 0.0, y, f, 1e-16));
-    EXPECT_EQ(r.dt_taken, 1e-16);
-    EXPECT_FALSE(r.cut_at_event);
-    sys.derivative(1e-16, y, f);
-    EXPECT_GT(stepper.step(sys, 1e-16, y, f, 10.0).dt_taken, 1e-3) << "the step size recovers at once";
+    expect_a_tiny_step_is_no_collapse(stepper);
 }
 
 // Fig 8 (top) and Fig 9 at N = 40 through dop853 (rtol 1e-6), events located on its interpolant.

@@ -25,15 +25,7 @@ struct Outcome {
 // Integrates the damped oscillator, or Prothero-Robinson, to T; max-norm error at T.
 template <class System, class Exact>
 Outcome integrate(RungeKuttaChebyshev& stepper, System& sys, Eigen::VectorXd y, double T, Exact exact) {
-    Eigen::VectorXd f;
-    double t = 0.0;
-    int steps = 0;
-    while (t < T) {
-        sys.derivative(t, y, f);
-        const double dt = stepper.step(sys, t, y, f, T - t).dt_taken;
-        t = T - t - dt < 1e-14 ? T : t + dt;
-        ++steps;
-    }
+    const int steps = integrate_to(stepper, sys, y, T);
     return {(y - exact(T)).template lpNorm<Eigen::Infinity>(), steps, stepper.rhs_evaluations()};
 }
 

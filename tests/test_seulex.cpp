@@ -18,15 +18,8 @@ TEST(Seulex, TakesAccuracySizedStepsOnAStiffProblemAndMeetsItsTolerance) {
     for (double rtol : {1e-4, 1e-6, 1e-8}) {
         ProtheroRobinson sys(1e6);
         LinearImplicitExtrapolation stepper({.rtol = rtol, .first_step_s = 1e-3});
-        Eigen::VectorXd y(1), f;
-        y[0] = 1.0;
-        double t = 0.0;
-        int steps = 0;
-        while (t < 2.0) {
-            sys.derivative(t, y, f);
-            t += stepper.step(sys, t, y, f, 2.0 - t).dt_taken;
-            ++steps;
-        }
+        Eigen::VectorXd y = Eigen::VectorXd::Ones(1);
+        const int steps = integrate_to(stepper, sys, y, 2.0);
         const double err = std::abs(y[0] - std::cos(2.0));
         std::printf("rtol %.0e: %d steps, error %.2e\n", rtol, steps, err);
         // An explicit method would need 2 / 1e6 s steps (a million of them) here.
@@ -62,13 +55,7 @@ ReuseRun run_to(OdeSystem& sys, double rtol, double t_end, Eigen::VectorXd y,
                 const std::function<Eigen::VectorXd(double)>& exact) {
     LinearImplicitExtrapolation stepper({.rtol = rtol, .first_step_s = 1e-3});
     ReuseRun r;
-    Eigen::VectorXd f;
-    double t = 0.0;
-    while (t < t_end) {
-        sys.derivative(t, y, f);
-        t += stepper.step(sys, t, y, f, t_end - t).dt_taken;
-        ++r.steps;
-    }
+    r.steps = integrate_to(stepper, sys, y, t_end);
     r.jacobians = stepper.jacobian_evaluations();
     r.error = (y - exact(t_end)).cwiseAbs().maxCoeff();
     return r;
