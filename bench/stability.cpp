@@ -146,6 +146,7 @@ int main(int argc, char** argv) {
                                          {IntegratorKind::rkc, 1e-5},
                                          {IntegratorKind::gbs, 1e-5},
                                          {IntegratorKind::dop853, 1e-5},
+                                         {IntegratorKind::rodas, 1e-6},
                                          {IntegratorKind::richardson_euler, 0}};
         std::vector<std::pair<std::string, Counts>> summary;
         for (const Case& k : cases) {

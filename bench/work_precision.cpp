@@ -34,6 +34,7 @@
 #include "integrate/gragg_bulirsch_stoer.hpp"
 #include "integrate/linear_implicit_extrapolation.hpp"
 #include "integrate/richardson_euler.hpp"
+#include "integrate/rodas.hpp"
 #include "integrate/runge_kutta_chebyshev.hpp"
 #ifdef OPENDRAW_HAVE_PEERS
 #include "cvode_events.hpp"
@@ -354,6 +355,9 @@ ScenarioA scenario_a(int nodes) {
     families.push_back({"rkc", [&](double rtol) {
                             return timed([&] { return RungeKuttaChebyshev({.rtol = rtol, .first_step_s = 1e-6}); });
                         }, {}});
+    families.push_back({"rodas", [&](double rtol) {
+                            return timed([&] { return Rodas({.rtol = rtol, .first_step_s = 1e-6}); });
+                        }, {}});
     for (std::size_t f = 1; f < families.size(); ++f)
         for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
             const OwnRun r = families[f].run(rtol);
@@ -549,7 +553,7 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
         rows.push_back(compare("seulex k<=10, differenced J", rtol, full_run(s, &start, true), ref));
     }
     for (const auto& [kind, name] : {std::pair{IntegratorKind::gbs, "gbs k<=4"}, std::pair{IntegratorKind::dop853, "dop853"},
-                                      std::pair{IntegratorKind::rkc, "rkc"}}) {
+                                      std::pair{IntegratorKind::rkc, "rkc"}, std::pair{IntegratorKind::rodas, "rodas"}}) {
         Scene e = scene;
         e.numerics.integrator = kind;
         e.numerics.stages = 4;
@@ -677,6 +681,7 @@ std::vector<Row> scenario_c() {
     add("dop853", 1e-5, full_run(adaptive(IntegratorKind::dop853, 4, 1e-5)));  // stability-bound: rtol barely matters
     for (double rtol : {1e-6, 1e-8}) add("rkc", rtol, full_run(adaptive(IntegratorKind::rkc, 4, rtol)));
     for (double rtol : {1e-5, 1e-6}) add("seulex k<=10", rtol, full_run(adaptive(IntegratorKind::seulex, 10, rtol)));
+    for (double rtol : {1e-4, 1e-5}) add("rodas", rtol, full_run(adaptive(IntegratorKind::rodas, 0, rtol)));
     return rows;
 }
 

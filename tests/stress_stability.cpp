@@ -81,6 +81,11 @@ TEST(Stress, Dop853NeverDivergesOnPhysicalParameters) {
     expect_never_diverges(IntegratorKind::dop853, {10, 40, 160}, true);
 }
 
+// rodas is implicit (L-stable), as seulex: the whole grid.
+TEST(Stress, RodasNeverDivergesOnPhysicalParameters) {
+    expect_never_diverges(IntegratorKind::rodas, {10, 40, 160, 640}, false);
+}
+
 // rkc's stage count grows with the spectral radius (s ~ sqrt(h rho)), so it covers the whole grid.
 TEST(Stress, RkcNeverDivergesOnPhysicalParameters) {
     expect_never_diverges(IntegratorKind::rkc, {10, 40, 160, 640}, false);

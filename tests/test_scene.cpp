@@ -336,7 +336,7 @@ TEST_F(SceneLoader, WrongTypeNamesTheExpectedType) {
     expect_error("numerics: {integrator: seulex, extrapolations: 3}\n", "1:numerics.extrapolations: ",
                  {"richardson_euler only", "integrator is seulex;"});
     expect_error("numerics: {integrator: richardson_euler, rtol: 1.0e-8}\n", "1:numerics.rtol: ",
-                 {"adaptive integrators (gbs, seulex, rkc, dop853) only"});
+                 {"adaptive integrators (gbs, seulex, rkc, dop853, rodas) only"});
     expect_error("numerics: {integrator: rkc, stages: 6}\n", "1:numerics.stages: ", {"gbs and seulex only", "is rkc;"});
     expect_error("time:\n  end_s:\n", "2:time.end_s: ", {"got an empty value"});
 }

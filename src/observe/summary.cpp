@@ -46,6 +46,7 @@ std::string integrator_name(IntegratorKind kind) {
         case IntegratorKind::gbs: return "gbs";
         case IntegratorKind::rkc: return "rkc";
         case IntegratorKind::dop853: return "dop853";
+        case IntegratorKind::rodas: return "rodas";
     }
     return "unknown";
 }

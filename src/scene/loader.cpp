@@ -40,7 +40,7 @@ constexpr std::pair<std::string_view, Experiment> kExperiments[] = {
     {"open_draw", Experiment::open_draw}, {"buckling", Experiment::buckling}};
 constexpr std::pair<std::string_view, IntegratorKind> kIntegrators[] = {
     {"richardson_euler", IntegratorKind::richardson_euler}, {"seulex", IntegratorKind::seulex}, {"gbs", IntegratorKind::gbs},
-    {"rkc", IntegratorKind::rkc}, {"dop853", IntegratorKind::dop853}};
+    {"rkc", IntegratorKind::rkc}, {"dop853", IntegratorKind::dop853}, {"rodas", IntegratorKind::rodas}};
 std::string integrator_key(IntegratorKind kind) {
     for (const auto& [key, value] : kIntegrators)
         if (value == kind) return std::string(key);
@@ -871,7 +871,7 @@ void Loader::check_relations() {
                      "; valid: set numerics.integrator: richardson_euler, or drop the key");
     if (fixed_step && given_.contains("numerics.rtol"))
         fail(where_of("numerics.rtol"), "numerics.rtol",
-             "applies to the adaptive integrators (gbs, seulex, rkc, dop853) only, and this scene's integrator is "
+             "applies to the adaptive integrators (gbs, seulex, rkc, dop853, rodas) only, and this scene's integrator is "
              "richardson_euler; valid: drop the key, or choose an adaptive one");
     if (!scene_.numerics.has_stages() && given_.contains("numerics.stages"))
         fail(where_of("numerics.stages"), "numerics.stages",

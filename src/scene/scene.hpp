@@ -9,7 +9,7 @@
 namespace opendraw {
 
 enum class Experiment { open_draw, buckling };
-enum class IntegratorKind { richardson_euler, seulex, gbs, rkc, dop853 };
+enum class IntegratorKind { richardson_euler, seulex, gbs, rkc, dop853, rodas };
 
 // Time envelope of a perturbation (Sec 3.3, Fig 13/15): 0 before start_s, ramps in over ramp_s,
 // stays at 1 until start_s + duration_s, ramps out over ramp_s, 0 afterwards.
@@ -93,7 +93,7 @@ struct Numerics {
     int stages = 0;
     int effective_stages() const { return stages > 0 ? stages : integrator == IntegratorKind::seulex ? 10 : 4; }
     // Only the extrapolation methods have tableau lines: rkc picks its stage count from the
-    // spectral radius at every step, dop853 has a fixed tableau.
+    // spectral radius at every step, dop853 and rodas have fixed tableaus.
     bool has_stages() const { return integrator == IntegratorKind::gbs || integrator == IntegratorKind::seulex; }
 };
 

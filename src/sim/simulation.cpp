@@ -13,6 +13,7 @@
 #include "integrate/gragg_bulirsch_stoer.hpp"
 #include "integrate/linear_implicit_extrapolation.hpp"
 #include "integrate/richardson_euler.hpp"
+#include "integrate/rodas.hpp"
 #include "integrate/runge_kutta_chebyshev.hpp"
 #include "model/initial_state.hpp"
 #include "model/model.hpp"
@@ -116,6 +117,9 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
         case IntegratorKind::dop853:
             stepper = std::make_unique<DormandPrince853>(
                 DormandPrince853::Options{.rtol = scene.numerics.rtol, .first_step_s = first_step_s});
+            break;
+        case IntegratorKind::rodas:
+            stepper = std::make_unique<Rodas>(Rodas::Options{.rtol = scene.numerics.rtol, .first_step_s = first_step_s});
             break;
     }
     const std::vector<double> breakpoints = input_breakpoints(scene);
