@@ -193,24 +193,12 @@ Stepper::Result DormandPrince853::step(OdeSystem& sys, double t, Eigen::VectorXd
         h_next_ = H >= dt_max ? std::max(h_next_, h_new) : h_new;
         sys.derivative(t + H, y_new_, f1_);
         const long rhs_at_end = ++rhs_;
-        if (const double s_end = event_in_step(sys, t, H, y, f0, y_new_, f1_, inside_, work_f_, rhs_); s_end > 0.0) {
-            // Located on the interpolant, then refined with steps of the method itself from the
-            // step's start (each one is shorter than H, so within its tolerance).
-            double slope = 0.0;
-            const double s_h = locate_event_on_hermite(sys, t, H, y, f0, y_new_, f1_, interp_, work_f_, &slope, s_end);
-            interp_ = s_end < 1.0 ? inside_ : y_new_;  // where the event holds, should no refined state be kept
-            event_y_ = y;
-            auto margin_after_step = [&](double s) {
-                if (!stages(sys, t, event_y_, f0, s * H)) return std::numeric_limits<double>::quiet_NaN();
-                sys.derivative(t + s * H, y_new_, work_f_);
-                ++rhs_;
-                return sys.event_margin();
-            };
-            const auto [s, holds] =
-                refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = y_new_; }, s_end);
-            y = interp_;
-            return {s * H, holds};
-        }
+        // An event in the step: located on the interpolant, then refined with steps of the method
+        // itself from the step's start (each one is shorter than H, so within its tolerance).
+        const auto event = event_in_accepted_step(
+            sys, t, H, y, f0, y_new_, f1_, [&](double s) { return stages(sys, t, y, f0, s * H) ? &y_new_ : nullptr; },
+            events_, work_f_, rhs_, y);
+        if (event) return {event->s * H, event->holds};
         y = y_new_;
         end_derivative_ = rhs_ == rhs_at_end;  // no derivative call inside the step since f1 (event_in_step)
         return {H, false};

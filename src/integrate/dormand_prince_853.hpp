@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "integrate/event_location.hpp"
 #include "integrate/spectral_radius.hpp"
 #include "integrate/stepper.hpp"
 
@@ -48,7 +49,8 @@ private:
     long rhs_ = 0, rejected_ = 0;
     bool end_derivative_ = false;  // f1_ is the derivative at the state the last step handed back
     std::array<Eigen::VectorXd, kStages> stage_f_;  // the stages' derivatives (stage 0's is f0)
-    Eigen::VectorXd scales_, stage_y_, y_new_, err5_, err3_, f1_, interp_, event_y_, inside_, work_f_;
+    Eigen::VectorXd scales_, stage_y_, y_new_, err5_, err3_, f1_, work_f_;
+    EventScratch events_;
     SpectralRadius spectral_radius_;
 };
 

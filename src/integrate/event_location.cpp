@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace opendraw {
@@ -108,6 +109,31 @@ RefinedEvent refine_event_by_steps(double H, double s_guess, double slope,
     const bool holds = g_end > 0.0;
     keep();
     return {1.0, holds};
+}
+
+std::optional<RefinedEvent> event_in_accepted_step(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0,
+                                                   const Eigen::VectorXd& f0, const Eigen::VectorXd& y1,
+                                                   const Eigen::VectorXd& f1,
+                                                   const std::function<const Eigen::VectorXd*(double)>& step_from_start,
+                                                   EventScratch& scratch, Eigen::VectorXd& work, long& rhs,
+                                                   Eigen::VectorXd& y_event, double margin_tol) {
+    const double s_end = event_in_step(sys, t, H, y0, f0, y1, f1, scratch.inside, work, rhs);
+    if (!(s_end > 0.0)) return std::nullopt;
+    double slope = 0.0;
+    const double s_h = locate_event_on_hermite(sys, t, H, y0, f0, y1, f1, scratch.interp, work, &slope, s_end);
+    scratch.interp = s_end < 1.0 ? scratch.inside : y1;  // where the event holds, should no refined state be kept
+    const Eigen::VectorXd* reached = nullptr;
+    auto margin_after_step = [&](double s) {
+        reached = step_from_start(s);
+        if (!reached) return std::numeric_limits<double>::quiet_NaN();
+        sys.derivative(t + s * H, *reached, work);
+        ++rhs;
+        return sys.event_margin();
+    };
+    const RefinedEvent e =
+        refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { scratch.interp = *reached; }, s_end, margin_tol);
+    y_event = scratch.interp;
+    return e;
 }
 
 }  // namespace opendraw

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 
 #include "integrate/ode_system.hpp"
 
@@ -53,5 +54,25 @@ RefinedEvent refine_event_by_steps(double H, double s_guess, double slope,
                                    const std::function<double(double)>& margin_after_step,
                                    const std::function<void()>& keep, double s_end = 1.0,
                                    double margin_tol = 0.0);
+
+// Scratch states of event_in_accepted_step: the interpolant's and the graze probe's.
+struct EventScratch {
+    Eigen::VectorXd interp, inside;
+};
+
+// The event tail of the one-step methods that step from the start (gbs, dop853, rkc, rodas),
+// after an accepted step from (t, y0, f0) over H to (y1, f1) whose end the system has just
+// evaluated. No event in the step (event_in_step): nullopt. Else the crossing is located on the
+// cubic Hermite interpolant and refined by refine_event_by_steps (with margin_tol), where
+// `step_from_start(s)` is the method's own step from (t, y0, f0) over s H, returning the state it
+// reached (nullptr if the step failed): the fraction and whether the event holds, with the state
+// to hand back in y_event (which may be y0: it is written last). step_from_start may overwrite
+// y1's storage; `work` is derivative space, `rhs` counts the derivative calls.
+std::optional<RefinedEvent> event_in_accepted_step(OdeSystem& sys, double t, double H, const Eigen::VectorXd& y0,
+                                                   const Eigen::VectorXd& f0, const Eigen::VectorXd& y1,
+                                                   const Eigen::VectorXd& f1,
+                                                   const std::function<const Eigen::VectorXd*(double)>& step_from_start,
+                                                   EventScratch& scratch, Eigen::VectorXd& work, long& rhs,
+                                                   Eigen::VectorXd& y_event, double margin_tol = 0.0);
 
 }  // namespace opendraw

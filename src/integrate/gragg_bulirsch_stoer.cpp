@@ -139,7 +139,7 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
         scales_ = sys.state_scales(y);
         // Lines above k and the event interpolant are first needed in later steps: size them now.
         for (Eigen::VectorXd& T : T_) T.resize(y.size());
-        for (Eigen::VectorXd* v : {&z_prev_, &z_, &f_, &f1_, &interp_, &event_y_, &inside_}) v->resize(y.size());
+        for (Eigen::VectorXd* v : {&z_prev_, &z_, &f_, &f1_}) v->resize(y.size());
     }
     rho_ = spectral_radius_.update(sys, t, y, f0, scales_, new_layout ? kPowerRestartIterations : 1, rhs_);
     dt_max = std::min(dt_max, sys.max_step_s());  // the system's events' resolution
@@ -211,24 +211,17 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
             first_ = false;
             sys.derivative(t + H, T_[0], f1_);
             const long rhs_at_end = ++rhs_;
-            if (const double s_end = event_in_step(sys, t, H, y, f0, T_[0], f1_, inside_, f_, rhs_); s_end > 0.0) {
-                // Located on the interpolant, then refined with steps of line kc itself (T_{kc,kc}).
-                double slope = 0.0;
-                const double s_h = locate_event_on_hermite(sys, t, H, y, f0, T_[0], f1_, interp_, f_, &slope, s_end);
-                interp_ = s_end < 1.0 ? inside_ : T_[0];  // where the event holds, should no refined state be kept
-                event_y_ = y;
-                auto margin_after_step = [&](double s) {
+            // An event in the step: located on the interpolant, then refined with steps of line kc
+            // itself (T_{kc,kc}) from the step's start.
+            const auto event = event_in_accepted_step(
+                sys, t, H, y, f0, T_[0], f1_,
+                [&](double s) -> const Eigen::VectorXd* {
                     for (int j = 1; j <= kc; ++j)
-                        if (!line(sys, t, event_y_, f0, s * H, j)) return std::numeric_limits<double>::quiet_NaN();
-                    sys.derivative(t + s * H, T_[0], f_);
-                    ++rhs_;
-                    return sys.event_margin();
-                };
-                const auto [s, holds] =
-                    refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = T_[0]; }, s_end);
-                y = interp_;
-                return {s * H, holds};
-            }
+                        if (!line(sys, t, y, f0, s * H, j)) return nullptr;
+                    return &T_[0];
+                },
+                events_, f_, rhs_, y);
+            if (event) return {event->s * H, event->holds};
             y = T_[0];
             end_derivative_ = rhs_ == rhs_at_end;  // no derivative call inside the step since f1 (event_in_step)
             return {H, false};

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "integrate/event_location.hpp"
 #include "integrate/spectral_radius.hpp"
 #include "integrate/stepper.hpp"
 
@@ -64,7 +65,8 @@ private:
     std::vector<double> hh_, w_;
     std::vector<double> stability_;  // real_stability_limit of each line, 1-based
     std::vector<Eigen::VectorXd> T_;
-    Eigen::VectorXd scales_, z_prev_, z_, f_, f1_, interp_, event_y_, inside_;
+    Eigen::VectorXd scales_, z_prev_, z_, f_, f1_;
+    EventScratch events_;
     SpectralRadius spectral_radius_;
 };
 

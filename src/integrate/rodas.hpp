@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "integrate/banded.hpp"
+#include "integrate/event_location.hpp"
 #include "integrate/stepper.hpp"
 
 namespace opendraw {
@@ -58,8 +59,8 @@ private:
     std::vector<Eigen::VectorXd> other_columns_;
     double factored_for_ = 0.0;  // the a of M_'s factors (0: none)
     std::array<Eigen::VectorXd, kStages> k_;
-    Eigen::VectorXd f_t_, stage_y_, stage_f_, rhs_v_, rhs_q_, scales_, y_new_, f1_, interp_, event_y_, inside_,
-        work_y_, work_f_;
+    Eigen::VectorXd f_t_, stage_y_, stage_f_, rhs_v_, rhs_q_, scales_, y_new_, f1_, work_y_, work_f_;
+    EventScratch events_;
 };
 
 }  // namespace opendraw

@@ -92,7 +92,7 @@ Stepper::Result RungeKuttaChebyshev::step(OdeSystem& sys, double t, Eigen::Vecto
     const bool new_layout = scales_.size() != y.size();
     if (new_layout) {
         scales_ = sys.state_scales(y);
-        for (Eigen::VectorXd* v : {&y_new_, &f1_, &yjm1_, &yjm2_, &work_, &interp_, &event_y_, &inside_}) v->resize(y.size());
+        for (Eigen::VectorXd* v : {&y_new_, &f1_, &yjm1_, &yjm2_, &work_}) v->resize(y.size());
     }
     const double rho = kRhoSafety * spectral_radius_.update(sys, t, y, f0, scales_,
                                                            new_layout ? kPowerRestartIterations : 1, rhs_);
@@ -141,24 +141,15 @@ Stepper::Result RungeKuttaChebyshev::step(OdeSystem& sys, double t, Eigen::Vecto
         h_next_ = limited ? std::max(h_next_, h_new) : h_new;
         h_old_ = H;
         err_old_ = std::max(err, 1e-10);
-        if (const double s_end = event_in_step(sys, t, H, y, f0, y_new_, f1_, inside_, work_, rhs_); s_end > 0.0) {
-            double slope = 0.0;
-            const double s_h = locate_event_on_hermite(sys, t, H, y, f0, y_new_, f1_, interp_, work_, &slope, s_end);
-            interp_ = s_end < 1.0 ? inside_ : y_new_;  // where the event holds, should no refined state be kept
-            event_y_ = y;
-            const int stages = s_;
-            auto margin_after_step = [&](double frac) {
-                advance(sys, t, event_y_, f0, frac * H, stages);
-                if (!y_new_.allFinite()) return std::numeric_limits<double>::quiet_NaN();
-                sys.derivative(t + frac * H, y_new_, work_);
-                ++rhs_;
-                return sys.event_margin();
-            };
-            const auto [frac, holds] =
-                refine_event_by_steps(H, s_h, slope, margin_after_step, [&] { interp_ = y_new_; }, s_end);
-            y = interp_;
-            return {frac * H, holds};
-        }
+        const int stages = s_;
+        const auto event = event_in_accepted_step(
+            sys, t, H, y, f0, y_new_, f1_,
+            [&](double frac) -> const Eigen::VectorXd* {
+                advance(sys, t, y, f0, frac * H, stages);
+                return y_new_.allFinite() ? &y_new_ : nullptr;
+            },
+            events_, work_, rhs_, y);
+        if (event) return {event->s * H, event->holds};
         y = y_new_;
         return {H, false};
     }

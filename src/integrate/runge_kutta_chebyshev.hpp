@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "integrate/event_location.hpp"
 #include "integrate/spectral_radius.hpp"
 #include "integrate/stepper.hpp"
 
@@ -43,7 +44,8 @@ private:
     int s_ = 2;
     long rhs_ = 0, rejected_ = 0;
     SpectralRadius spectral_radius_;
-    Eigen::VectorXd scales_, y_new_, f1_, yjm1_, yjm2_, work_, interp_, event_y_, inside_;
+    Eigen::VectorXd scales_, y_new_, f1_, yjm1_, yjm2_, work_;
+    EventScratch events_;
 };
 
 }  // namespace opendraw
