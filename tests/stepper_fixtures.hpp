@@ -2,11 +2,18 @@
 // Prothero-Robinson problem, and the comparison of an adaptive stepper with the reference scheme through attach events.
 #pragma once
 
+#include <unistd.h>  // getpid
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -14,6 +21,7 @@
 
 #include "integrate/ode_system.hpp"
 #include "integrate/stepper.hpp"
+#include "scene/loader.hpp"
 #include "sim/simulation.hpp"
 
 namespace opendraw::testing {
@@ -181,6 +189,67 @@ inline void expect_agreement_through_attach_events(IntegratorKind candidate, con
     EXPECT_EQ(c.reference.final_state.attachments, c.candidate.final_state.attachments);
     EXPECT_EQ(c.reference.final_state.nodes, c.candidate.final_state.nodes);
     EXPECT_LT(c.worst_eps_T, 1e-7);
+}
+
+// Five periods of the damped oscillator (zeta 0.05; its state scales are 1, so rtol bounds the
+// RMS local error of (x, v) per step) at each of `rtols` (from loose to tight): the global error
+// within `factor` rtol (the max over x and v, |v| up to 2 pi), at least ten times smaller per two
+// decades of rtol, and over the whole range smaller by the rtols' ratio over 100.
+template <class System = DampedOscillator>
+void expect_global_error_follows_the_tolerance(const std::vector<double>& rtols, double factor,
+                                               const std::function<std::unique_ptr<Stepper>(double)>& make) {
+    double previous = 0.0, loosest = 0.0;
+    for (double rtol : rtols) {
+        System sys(0.05);
+        const std::unique_ptr<Stepper> stepper = make(rtol);
+        const OscillatorRun r = integrate_oscillator(*stepper, sys, 5.0, 5.0);
+        std::printf("rtol %.0e: %d steps, %ld RHS, %ld rejected, error %.2e (%.2f rtol)\n", rtol, r.steps, r.rhs,
+                    r.rejected, r.error, r.error / rtol);
+        EXPECT_LT(r.error, factor * rtol);
+        if (previous > 0) {
+            EXPECT_LT(r.error, previous / 10) << "two decades of rtol must buy at least one";
+        }
+        if (loosest == 0.0) loosest = r.error;
+        previous = r.error;
+    }
+    EXPECT_LT(previous, loosest * 100 * rtols.back() / rtols.front());
+}
+
+// Prothero-Robinson at lambda = 1e6 over 2 s, where an explicit method needs 2e6 steps: a stiff
+// stepper (make(rtol)) must take steps set by accuracy (fewer than 400) and meet 10 rtol, at
+// rtol 1e-4, 1e-6 and 1e-8.
+inline void expect_accuracy_sized_steps_on_a_stiff_problem(const std::function<std::unique_ptr<Stepper>(double)>& make) {
+    for (double rtol : {1e-4, 1e-6, 1e-8}) {
+        ProtheroRobinson sys(1e6);
+        const std::unique_ptr<Stepper> stepper = make(rtol);
+        Eigen::VectorXd y = Eigen::VectorXd::Ones(1);
+        const int steps = integrate_to(*stepper, sys, y, 2.0);
+        const double err = std::abs(y[0] - std::cos(2.0));
+        std::printf("rtol %.0e: %d steps, %ld rejected, error %.2e\n", rtol, steps, stepper->rejected_steps(), err);
+        EXPECT_LT(steps, 400);
+        EXPECT_LT(err, 10 * rtol);
+    }
+}
+
+// `numerics: {integrator: <key>, rtol: 1e-7}` selects `kind` with that rtol, and numerics.stages
+// is refused for it, the error naming the key and the integrator.
+inline void expect_scene_key_selects_it_and_refuses_stages(const std::string& key, IntegratorKind kind) {
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("opendraw_" + key + "_" + std::to_string(getpid()) + ".yaml");
+    std::ofstream(path) << "numerics: {integrator: " << key << ", rtol: 1e-7}\n";
+    const Scene s = load_scene(path.string());
+    EXPECT_EQ(s.numerics.integrator, kind);
+    EXPECT_EQ(s.numerics.rtol, 1e-7);
+    std::ofstream(path) << "numerics: {integrator: " << key << ", stages: 6}\n";
+    try {
+        load_scene(path.string());
+        ADD_FAILURE() << "numerics.stages must be refused for " << key;
+    } catch (const std::exception& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("numerics.stages"), std::string::npos) << what;
+        EXPECT_NE(what.find(key), std::string::npos) << what;
+    }
+    std::filesystem::remove(path);
 }
 
 }  // namespace opendraw::testing

@@ -2,16 +2,12 @@
 // proportionality on a problem with a closed-form solution, stability-bound steps on a stiff
 // one, event location at the method's accuracy, and the open draw through events.
 #include <gtest/gtest.h>
-#include <unistd.h>  // getpid
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <string>
+#include <memory>
 
 #include "integrate/dormand_prince_853.hpp"
-#include "scene/loader.hpp"
 #include "sim/simulation.hpp"
 #include "steady_state_analysis.hpp"
 #include "stepper_fixtures.hpp"
@@ -40,23 +36,9 @@ TEST(Dop853, FixedStepsHaveOrder8) {
 }
 
 TEST(Dop853, GlobalErrorFollowsTheTolerance) {
-    // Five periods; the state scales are 1, so rtol bounds the RMS local error of (x, v) per step.
-    double previous = 0.0, loosest = 0.0;
-    for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
-        DampedOscillator sys(0.05);
-        DormandPrince853 stepper({.rtol = rtol, .first_step_s = 0.01});
-        const OscillatorRun r = integrate_oscillator(stepper, sys, 5.0, 5.0);
-        std::printf("rtol %.0e: %d steps, %ld RHS, %ld rejected, error %.2e (%.2f rtol)\n", rtol, r.steps, r.rhs,
-                    r.rejected, r.error, r.error / rtol);
-        // Global error over five periods within 10 rtol (the max over x and v, |v| up to 2 pi).
-        EXPECT_LT(r.error, 10 * rtol);
-        if (previous > 0) {
-            EXPECT_LT(r.error, previous / 10) << "two decades of rtol must buy at least one";
-        }
-        if (loosest == 0.0) loosest = r.error;
-        previous = r.error;
-    }
-    EXPECT_LT(previous, loosest / 1e4) << "rtol 1e-4 -> 1e-10 must reduce the error 1e4 times";
+    expect_global_error_follows_the_tolerance({1e-4, 1e-6, 1e-8, 1e-10}, 10.0, [](double rtol) {
+        return std::make_unique<DormandPrince853>(DormandPrince853::Options{.rtol = rtol, .first_step_s = 0.01});
+    });
 }
 
 TEST(Dop853, CopesWithStabilityBoundStepsOnAStiffProblem) {
@@ -111,20 +93,5 @@ TEST(Dop853, TakesATinyStepWhenOnlyThatIsLeftBeforeAnOutput) {
 TEST(Dop853, SteadyStateFig8_N40) { opendraw::testing::check_fig8_steady_state(40, IntegratorKind::dop853); }
 
 TEST(Dop853, SceneKeySelectsItAndRefusesStages) {
-    const std::filesystem::path path =
-        std::filesystem::temp_directory_path() / ("opendraw_dop853_" + std::to_string(getpid()) + ".yaml");
-    std::ofstream(path) << "numerics: {integrator: dop853, rtol: 1e-9}\n";
-    const Scene s = load_scene(path.string());
-    EXPECT_EQ(s.numerics.integrator, IntegratorKind::dop853);
-    EXPECT_EQ(s.numerics.rtol, 1e-9);
-    std::ofstream(path) << "numerics: {integrator: dop853, stages: 6}\n";
-    try {
-        load_scene(path.string());
-        ADD_FAILURE() << "numerics.stages must be refused for dop853";
-    } catch (const std::exception& e) {
-        const std::string what = e.what();
-        EXPECT_NE(what.find("numerics.stages"), std::string::npos) << what;
-        EXPECT_NE(what.find("dop853"), std::string::npos) << what;
-    }
-    std::filesystem::remove(path);
+    expect_scene_key_selects_it_and_refuses_stages("dop853", IntegratorKind::dop853);
 }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -20,23 +21,10 @@ using namespace opendraw;
 using namespace opendraw::testing;
 
 TEST(Gbs, GlobalErrorFollowsTheTolerance) {
-    // Five periods; the state scales are 1, so rtol bounds the RMS local error of (x, v) per step.
-    double previous = 0.0, loosest = 0.0;
-    for (double rtol : {1e-4, 1e-6, 1e-8}) {
-        DampedOscillator sys(0.05);
-        GraggBulirschStoer stepper({.max_columns = 6, .rtol = rtol, .first_step_s = 0.01});
-        const OscillatorRun r = integrate_oscillator(stepper, sys, 5.0, 5.0);
-        std::printf("rtol %.0e: %d steps, %ld RHS, %ld rejected, next line %d, error %.2e (%.2f rtol)\n", rtol, r.steps,
-                    r.rhs, r.rejected, stepper.target_columns(), r.error, r.error / rtol);
-        // Global error over five periods within 10 rtol (the max over x and v, |v| up to 2 pi).
-        EXPECT_LT(r.error, 10 * rtol);
-        if (previous > 0) {
-            EXPECT_LT(r.error, previous / 10) << "two decades of rtol must buy at least one";
-        }
-        if (loosest == 0.0) loosest = r.error;
-        previous = r.error;
-    }
-    EXPECT_LT(previous, loosest / 100) << "rtol 1e-4 -> 1e-8 must reduce the error 100x";
+    expect_global_error_follows_the_tolerance({1e-4, 1e-6, 1e-8}, 10.0, [](double rtol) {
+        return std::make_unique<GraggBulirschStoer>(
+            GraggBulirschStoer::Options{.max_columns = 6, .rtol = rtol, .first_step_s = 0.01});
+    });
 }
 
 TEST(Gbs, FixedOrderWithKColumnsHasOrder2k) {

@@ -2,16 +2,12 @@
 // algebra forms and through its df/dt terms, accuracy-sized steps on a stiff problem, tolerance
 // proportionality, event location at the method's accuracy, and the open draw through events.
 #include <gtest/gtest.h>
-#include <unistd.h>  // getpid
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <string>
+#include <memory>
 
 #include "integrate/rodas.hpp"
-#include "scene/loader.hpp"
 #include "sim/simulation.hpp"
 #include "steady_state_analysis.hpp"
 #include "stepper_fixtures.hpp"
@@ -77,34 +73,14 @@ TEST(Rodas, FixedStepsHaveOrder4WithInputsInTime) {
 }
 
 TEST(Rodas, TakesAccuracySizedStepsOnAStiffProblemAndMeetsItsTolerance) {
-    for (double rtol : {1e-4, 1e-6, 1e-8}) {
-        ProtheroRobinson sys(1e6);
-        Rodas stepper({.rtol = rtol, .first_step_s = 1e-3});
-        Eigen::VectorXd y = Eigen::VectorXd::Ones(1);
-        const int steps = integrate_to(stepper, sys, y, 2.0);
-        const double err = std::abs(y[0] - std::cos(2.0));
-        std::printf("rtol %.0e: %d steps, %ld rejected, error %.2e\n", rtol, steps, stepper.rejected_steps(), err);
-        // An explicit method would need 2 / 1e6 s steps (a million of them) here.
-        EXPECT_LT(steps, 400);
-        EXPECT_LT(err, 10 * rtol);
-    }
+    expect_accuracy_sized_steps_on_a_stiff_problem(
+        [](double rtol) { return std::make_unique<Rodas>(Rodas::Options{.rtol = rtol, .first_step_s = 1e-3}); });
 }
 
 TEST(Rodas, GlobalErrorFollowsTheTolerance) {
-    double previous = 0.0;
-    for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
-        ReducedOscillator sys(0.05);
-        Rodas stepper({.rtol = rtol, .first_step_s = 0.01});
-        const OscillatorRun r = integrate_oscillator(stepper, sys, 5.0, 5.0);
-        std::printf("rtol %.0e: %d steps, %ld RHS, %ld rejected, error %.2e (%.2f rtol)\n", rtol, r.steps, r.rhs,
-                    r.rejected, r.error, r.error / rtol);
-        // Five periods; the global error within 30 rtol (the max over x and v, |v| up to 2 pi).
-        EXPECT_LT(r.error, 30 * rtol);
-        if (previous > 0) {
-            EXPECT_LT(r.error, previous / 10) << "two decades of rtol must buy at least one";
-        }
-        previous = r.error;
-    }
+    expect_global_error_follows_the_tolerance<ReducedOscillator>({1e-4, 1e-6, 1e-8, 1e-10}, 10.0, [](double rtol) {
+        return std::make_unique<Rodas>(Rodas::Options{.rtol = rtol, .first_step_s = 0.01});
+    });
 }
 
 // Issue 4, deliverable 3: the event at the method's accuracy, not the cubic Hermite interpolant's.
@@ -134,21 +110,4 @@ TEST(Rodas, AgreesWithTheReferenceSchemeThroughAttachEvents) {
 // Fig 8 (top) and Fig 9 at N = 40 through rodas (rtol 1e-6).
 TEST(Rodas, SteadyStateFig8_N40) { opendraw::testing::check_fig8_steady_state(40, IntegratorKind::rodas); }
 
-TEST(Rodas, SceneKeySelectsItAndRefusesStages) {
-    const std::filesystem::path path =
-        std::filesystem::temp_directory_path() / ("opendraw_rodas_" + std::to_string(getpid()) + ".yaml");
-    std::ofstream(path) << "numerics: {integrator: rodas, rtol: 1e-7}\n";
-    const Scene s = load_scene(path.string());
-    EXPECT_EQ(s.numerics.integrator, IntegratorKind::rodas);
-    EXPECT_EQ(s.numerics.rtol, 1e-7);
-    std::ofstream(path) << "numerics: {integrator: rodas, stages: 6}\n";
-    try {
-        load_scene(path.string());
-        ADD_FAILURE() << "numerics.stages must be refused for rodas";
-    } catch (const std::exception& e) {
-        const std::string what = e.what();
-        EXPECT_NE(what.find("numerics.stages"), std::string::npos) << what;
-        EXPECT_NE(what.find("rodas"), std::string::npos) << what;
-    }
-    std::filesystem::remove(path);
-}
+TEST(Rodas, SceneKeySelectsItAndRefusesStages) { expect_scene_key_selects_it_and_refuses_stages("rodas", IntegratorKind::rodas); }

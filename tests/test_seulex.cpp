@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <memory>
 
 #include "integrate/linear_implicit_extrapolation.hpp"
 #include "sim/simulation.hpp"
@@ -15,17 +16,10 @@ using namespace opendraw::testing;
 
 
 TEST(Seulex, TakesAccuracySizedStepsOnAStiffProblemAndMeetsItsTolerance) {
-    for (double rtol : {1e-4, 1e-6, 1e-8}) {
-        ProtheroRobinson sys(1e6);
-        LinearImplicitExtrapolation stepper({.rtol = rtol, .first_step_s = 1e-3});
-        Eigen::VectorXd y = Eigen::VectorXd::Ones(1);
-        const int steps = integrate_to(stepper, sys, y, 2.0);
-        const double err = std::abs(y[0] - std::cos(2.0));
-        std::printf("rtol %.0e: %d steps, error %.2e\n", rtol, steps, err);
-        // An explicit method would need 2 / 1e6 s steps (a million of them) here.
-        EXPECT_LT(steps, 400);
-        EXPECT_LT(err, 10 * rtol);
-    }
+    expect_accuracy_sized_steps_on_a_stiff_problem([](double rtol) {
+        return std::make_unique<LinearImplicitExtrapolation>(
+            LinearImplicitExtrapolation::Options{.rtol = rtol, .first_step_s = 1e-3});
+    });
 }
 
 TEST(Seulex, AgreesWithTheReferenceSchemeThroughAttachEvents) {

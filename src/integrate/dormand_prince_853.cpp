@@ -1,6 +1,7 @@
 #include "integrate/dormand_prince_853.hpp"
 
 #include "integrate/event_location.hpp"
+#include "integrate/step_control.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -68,8 +69,8 @@ constexpr double kE5[S] = {0.1312004499419488073250102996e-1, 0.0, 0.0, 0.0, 0.0
 constexpr double kBhh0 = 0.244094488188976377952755905512, kBhh8 = 0.733846688281611857341361741547,
                  kBhh11 = 0.220588235294117647058823529412e-1;
 
-// dop853.f's step control: h_new = h / clamp(err^(1/8) / kSafe, 1 / kFacMax, 1 / kFacMin).
-constexpr double kSafe = 0.9, kFacMin = 0.333, kFacMax = 6.0;
+// dop853.f's step control: h_new = h / clamp(err^(1/8) / 0.9, 1 / 6, 1 / 0.333).
+constexpr StepControl kControl{.exponent = 1.0 / 8.0, .safe = 0.9, .fac_min = 0.333, .fac_max = 6.0};
 // Fraction of the real stability interval used, as in gbs: the power method approaches rho from below.
 constexpr double kStabilitySafety = 0.9;
 constexpr int kPowerRestartIterations = 20;
@@ -182,15 +183,12 @@ Stepper::Result DormandPrince853::step(OdeSystem& sys, double t, Eigen::VectorXd
         if (!(err <= 1.0)) {
             ++rejected_;
             rejected = true;
-            H = finite ? H / std::min(1.0 / kFacMin, std::pow(err, 1.0 / 8.0) / kSafe) : 0.25 * H;
+            H = finite ? kControl.after_rejection(H, err) : 0.25 * H;
             continue;
         }
         // The next step from this one's error, no longer after a rejection, and within the
         // stability interval (applied at the next step, with its own estimate of rho).
-        double h_new = H / std::clamp(std::pow(err, 1.0 / 8.0) / kSafe, 1.0 / kFacMax, 1.0 / kFacMin);
-        if (rejected) h_new = std::min(h_new, H);
-        // A step cut short by dt_max says little about the next one: keep the longer proposal.
-        h_next_ = H >= dt_max ? std::max(h_next_, h_new) : h_new;
+        h_next_ = kControl.after_acceptance(H, err, rejected, H >= dt_max, h_next_);
         sys.derivative(t + H, y_new_, f1_);
         const long rhs_at_end = ++rhs_;
         // An event in the step: located on the interpolant, then refined with steps of the method

@@ -1,6 +1,7 @@
 #include "integrate/rodas.hpp"
 
 #include "integrate/event_location.hpp"
+#include "integrate/step_control.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -41,7 +42,7 @@ constexpr double kC[S][S] = {
 constexpr double kM[S] = {1.221224509226641, 6.019134481288629, 12.53708332932087, -0.6878860361058950, 1.0, 1.0};
 
 // Step control as in RODAS: h_new = H / clamp(err^(1/4) / 0.9, 1/6, 5).
-constexpr double kSafe = 0.9, kFacMin = 0.2, kFacMax = 6.0;
+constexpr StepControl kControl{.exponent = 0.25, .safe = 0.9, .fac_min = 0.2, .fac_max = 6.0};
 constexpr int kMaxRejections = 60;
 // The first step after a restart tries this multiple of the last accepted one after a restart of
 // the same kind. On the web a release's first step needs about 2 us where the steps before it
@@ -198,14 +199,11 @@ Stepper::Result Rodas::step(OdeSystem& sys, double t, Eigen::VectorXd& y, const 
         if (!(err <= 1.0)) {
             ++rejected_;
             rejected = true;
-            H = finite ? H / std::min(1.0 / kFacMin, std::pow(err, 0.25) / kSafe) : 0.25 * H;
+            H = finite ? kControl.after_rejection(H, err) : 0.25 * H;
             continue;
         }
         if (restart >= 0) restart_step_s_[restart] = H;
-        double h_new = H / std::clamp(std::pow(err, 0.25) / kSafe, 1.0 / kFacMax, 1.0 / kFacMin);
-        if (rejected) h_new = std::min(h_new, H);
-        // A step cut short by dt_max says little about the next one: keep the longer proposal.
-        h_next_ = H >= dt_max ? std::max(h_next_, h_new) : h_new;
+        h_next_ = kControl.after_acceptance(H, err, rejected, H >= dt_max, h_next_);
         sys.derivative(t + H, y_new_, f1_);
         const long rhs_at_end = ++rhs_;
         // An event in the step: located on the interpolant, then refined with steps of the method
