@@ -137,7 +137,7 @@ Stepper::Result GraggBulirschStoer::step(OdeSystem& sys, double t, Eigen::Vector
     const bool new_layout = scales_.size() != y.size();
     if (new_layout) {
         scales_ = sys.state_scales(y);
-        // Lines above k and the event interpolant are first needed in later steps: size them now.
+        // Lines above k are first needed in later steps: size them now.
         for (Eigen::VectorXd& T : T_) T.resize(y.size());
         for (Eigen::VectorXd* v : {&z_prev_, &z_, &f_, &f1_}) v->resize(y.size());
     }

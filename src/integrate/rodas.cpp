@@ -15,8 +15,8 @@ namespace {
 
 constexpr int S = Rodas::kStages;
 
-// RODAS4's coefficients in the form of Hairer's code (HNW II, Sec IV.7, Table 7.2's method, as
-// transformed there): stage i solves (I / (gamma H) - J) k_i = f(t + alpha_i H, y + sum_j a_ij k_j)
+// RODAS4's coefficients in the transformed form of Hairer's RODAS code (HNW II, Sec IV.7): stage i
+// solves (I / (gamma H) - J) k_i = f(t + alpha_i H, y + sum_j a_ij k_j)
 // + sum_j (c_ij / H) k_j + gamma_i H df/dt; the solution is y + sum_j m_j k_j, the embedded
 // (order 3) one differs from it by k_6.
 constexpr double kGamma = 0.25;
