@@ -172,7 +172,8 @@ double Rodas::error_norm() const {
 
 Stepper::Result Rodas::step(OdeSystem& sys, double t, Eigen::VectorXd& y, const Eigen::VectorXd& f0, double dt_max) {
     end_derivative_ = false;
-    scales_ = sys.state_scales(y);
+    // The scales change only with the layout (the state's size), as in gbs and dop853.
+    if (scales_.size() != y.size()) scales_ = sys.state_scales(y);
     // A change of the state's size is an event's restart (a node released or attached): its
     // transient wants a step of its own, not the one before the event.
     const int restart = dim_ < 0 || y.size() == dim_ ? -1 : (y.size() > dim_ ? 0 : 1);
