@@ -33,13 +33,15 @@ inline std::string read_text(const std::filesystem::path& p) {
     return ss.str();
 }
 
-// Runs `opendraw <args>` with the working directory `cwd`.
+// Runs `opendraw <args>` with the working directory `cwd`. The output goes to a file of its own:
+// ctest -j runs tests that share a cwd (the source tree) at once, and one shared file let one
+// test read or remove another's output.
 inline CommandResult run_opendraw(const std::filesystem::path& cwd, const std::string& args) {
-    const auto log = cwd / ".cmd_output";
+    const auto log = scratch_dir("output") / "cmd_output";
     const std::string cmd = "cd '" + cwd.string() + "' && '" OPENDRAW_BIN "' " + args + " > '" + log.string() + "' 2>&1";
     const int status = std::system(cmd.c_str());
     CommandResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(log)};
-    std::filesystem::remove(log);
+    std::filesystem::remove_all(log.parent_path());
     return r;
 }
 

@@ -78,7 +78,11 @@ TEST(PerturbedRun, AirGustAcrossTheWebDeflectsIt) {
     c.forces.air_gust.speed_m_per_s = 0.0;
     simulate(c, {&calm});
     simulate(s, {&gust});
-    EXPECT_DOUBLE_EQ(gust.y_mid[999], calm.y_mid[999]);  // t = 0.0999 s: before the gust, identical
+    // t = 0.0999 s, before the gust: the same web to rounding. Not to the bit: the gust's input
+    // in time takes the integrator's df/dt path, whose rounding differs with -march=native's
+    // fused multiply-adds (1 ulp apart at 11 ms, 3.5e-12 m here; a calm run given a no-op
+    // perturbation in time matches the gust run to the bit). The gust moves the mid-web 1.6e-2 m.
+    EXPECT_NEAR(gust.y_mid[999], calm.y_mid[999], 1e-9);
     std::printf("mid-web y at 0.12 s: calm %.6f m, gust %.6f m\n", calm.y_mid.back(), gust.y_mid.back());
     EXPECT_GT(gust.y_mid.back(), calm.y_mid.back() + 1e-4);
 }

@@ -266,7 +266,8 @@ void LinearImplicitExtrapolation::compute_jacobian(OdeSystem& sys, double t, con
 Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eigen::VectorXd& y,
                                                   const Eigen::VectorXd& f0, double dt_max) {
     end_derivative_ = false;
-    scales_ = sys.state_scales(y);
+    // The scales change only with the layout (the state's size), as in the other steppers.
+    if (scales_.size() != y.size()) scales_ = sys.state_scales(y);
     coupling_start_ = nullptr;  // a new f0 and f_t
     dt_max = std::min(dt_max, sys.max_step_s());  // the system's events' resolution
     double H = std::min(h_next_, dt_max);
