@@ -3,7 +3,7 @@
 # default generic x86-64 build (build/) and from a native one (build-native/), alternated on one
 # core so that the VM's drift falls on both alike. Prints each run's wall time (summary.json's
 # wall_s) and the median ratio per case.
-#   bash scripts/bench-native.sh [ROUNDS]     # default 3 rounds, about 4 minutes
+#   bash scripts/bench-native.sh [ROUNDS]     # default 3 rounds, about a minute after the builds
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds="${1:-3}"

@@ -24,7 +24,7 @@ TEST(TurnAngle, MatchesAtan2OnEveryBranch) {
     }
     std::printf("worst relative error %.2e at z = %.5f\n", worst, worst_z);
     EXPECT_LE(worst, 1e-15);
-    // Turns past a right angle and the straight-back case take atan2 itself.
+    // Turns of a right angle and more take atan2 itself.
     EXPECT_DOUBLE_EQ(turn_angle(1.0, -1.0), std::atan2(1.0, -1.0));
     EXPECT_DOUBLE_EQ(turn_angle(-1.0, 0.0), std::atan2(-1.0, 0.0));
 }
