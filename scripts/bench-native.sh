@@ -42,10 +42,8 @@ for c in "${cases[@]}"; do
       if [ "$b" = build-native ]; then nat+=("$w"); else gen+=("$w"); fi
     done
   done
-  python3 - "$name" "${gen[*]}" "${nat[*]}" <<'EOF'
-import statistics, sys
-name, gen, nat = sys.argv[1], [float(x) for x in sys.argv[2].split()], [float(x) for x in sys.argv[3].split()]
-ratios = [g / n for g, n in zip(gen, nat)]
-print(f"| {name} | {' '.join(f'{g:.3f}' for g in gen)} | {' '.join(f'{n:.3f}' for n in nat)} | {statistics.median(ratios):.2f} |")
-EOF
+  # The median of the per-round ratios, by awk (nothing beyond the build's packages).
+  ratio="$(paste -d' ' <(printf '%s\n' "${gen[@]}") <(printf '%s\n' "${nat[@]}") | awk '{print $1 / $2}' | sort -g |
+    awk '{r[NR] = $1} END {print (NR % 2 ? r[(NR + 1) / 2] : (r[NR / 2] + r[NR / 2 + 1]) / 2)}')"
+  printf '| %s | %s | %s | %.2f |\n' "$name" "$(printf '%.3f ' "${gen[@]}")" "$(printf '%.3f ' "${nat[@]}")" "$ratio"
 done
