@@ -24,9 +24,9 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_compile_options(-Wall -Wextra)
 # -DOPENDRAW_NATIVE=ON compiles for the building machine's CPU (AVX2 and FMA on the hosts here):
 # 1.1-1.4x faster runs (README, "A build for the machine it runs on"; scripts/bench-native.sh).
-# Off by default: results then differ in rounding, and a case at a tipping point can come out
-# otherwise (Fig 15's 6 s grammage case runs away under it), while the figure tests pin the
-# generic build's outcomes.
+# Off by default: such a binary may not start on an older CPU (sweeps sharded over a cluster),
+# and its rounding differs, which moves cases at a tipping point (Fig 15's 6 s grammage case runs
+# away under it); the gallery and the figure numbers are the generic build's.
 option(OPENDRAW_NATIVE "Compile for the building machine's CPU (-march=native)" OFF)
 if(OPENDRAW_NATIVE)
   include(CheckCXXCompilerFlag)
