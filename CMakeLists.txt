@@ -61,7 +61,10 @@ target_link_libraries(opendraw PRIVATE opendraw_core)
 enable_testing()
 include(GoogleTest)
 
-# Fast suite: every commit. Long suite (label "long"): N = 160 steady state and similar.
+# Labels by cost. "fast" (tests/test_*.cpp): every commit, about a minute. "medium"
+# (tests/medium_*.cpp): figure checks of about a minute each. "stress" (below). The default suite
+# (scripts/test.sh, .ci/run) is those three. "long" (tests/long_*.cpp): the paper's scheme over
+# 40-60 s transients and at N = 160, minutes each, run by `scripts/test.sh --long`.
 file(GLOB OPENDRAW_FAST_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/test_*.cpp)
 add_executable(opendraw_tests ${OPENDRAW_FAST_TESTS})
 target_link_libraries(opendraw_tests PRIVATE opendraw_core GTest::gtest_main)
@@ -71,14 +74,16 @@ target_compile_definitions(opendraw_tests PRIVATE
 add_dependencies(opendraw_tests opendraw)
 gtest_discover_tests(opendraw_tests PROPERTIES LABELS fast DISCOVERY_TIMEOUT 60)
 
-file(GLOB OPENDRAW_LONG_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/long_*.cpp)
-if(OPENDRAW_LONG_TESTS)
-  add_executable(opendraw_long_tests ${OPENDRAW_LONG_TESTS})
-  target_link_libraries(opendraw_long_tests PRIVATE opendraw_core GTest::gtest_main)
-  target_compile_definitions(opendraw_long_tests PRIVATE OPENDRAW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  # COST: start the long tests first so they overlap the fast ones under ctest -j.
-  gtest_discover_tests(opendraw_long_tests PROPERTIES LABELS long COST 10000 DISCOVERY_TIMEOUT 60)
-endif()
+# COST: start the longer tests first so they overlap the fast ones under ctest -j.
+foreach(kind medium long)
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${kind}_*.cpp)
+  if(tests)
+    add_executable(opendraw_${kind}_tests ${tests})
+    target_link_libraries(opendraw_${kind}_tests PRIVATE opendraw_core GTest::gtest_main)
+    target_compile_definitions(opendraw_${kind}_tests PRIVATE OPENDRAW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    gtest_discover_tests(opendraw_${kind}_tests PROPERTIES LABELS ${kind} COST 10000 DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()
 
 # Benchmarks: built on request (`cmake --build build --target bench`), never run by ctest.
 add_executable(bench_render_pipeline EXCLUDE_FROM_ALL bench/render_pipeline.cpp)
