@@ -74,14 +74,16 @@ target_compile_definitions(opendraw_tests PRIVATE
 add_dependencies(opendraw_tests opendraw)
 gtest_discover_tests(opendraw_tests PROPERTIES LABELS fast DISCOVERY_TIMEOUT 60)
 
-# COST: start the longer tests first so they overlap the fast ones under ctest -j.
+# COST: start the longer tests first so they overlap the shorter ones under ctest -j.
+set(OPENDRAW_COST_medium 10000)
+set(OPENDRAW_COST_long 20000)
 foreach(kind medium long)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${kind}_*.cpp)
   if(tests)
     add_executable(opendraw_${kind}_tests ${tests})
     target_link_libraries(opendraw_${kind}_tests PRIVATE opendraw_core GTest::gtest_main)
     target_compile_definitions(opendraw_${kind}_tests PRIVATE OPENDRAW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-    gtest_discover_tests(opendraw_${kind}_tests PROPERTIES LABELS ${kind} COST 10000 DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(opendraw_${kind}_tests PROPERTIES LABELS ${kind} COST ${OPENDRAW_COST_${kind}} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
 
