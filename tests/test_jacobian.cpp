@@ -133,3 +133,20 @@ TEST(WebJacobian, SeulexWithItMatchesTheDifferencedRunThroughEvents) {
     EXPECT_LT(d.jacobian_evaluations, a.jacobian_evaluations);
     EXPECT_LT(a.rhs_evaluations, d.rhs_evaluations);
 }
+
+// The web's q and v are its x and y runs interleaved, which lets seulex gather and scatter them
+// without index loads (SecondOrderStructure::interleaved); a layout that is not falls back to the
+// indexed loops.
+TEST(WebJacobian, TheWebsOrderInterleavesItsTwoRuns) {
+    RunningWeb web;
+    const OpenDrawSystem sys(web.model, web.state);
+    EXPECT_TRUE(sys.second_order_structure().interleaved());
+    SecondOrderStructure s{{2, 5, 3, 6, 4, 7}, {8, 11, 9, 12, 10, 13}, {0, 1}, 5, 5};
+    EXPECT_TRUE(s.interleaved());
+    s.q = {2, 3, 4, 5, 6, 7};  // node-major, x and y side by side
+    EXPECT_FALSE(s.interleaved());
+    s = {{2, 5, 3, 6, 4, 7}, {8, 11, 9, 12, 13, 10}, {}, 5, 5};  // v out of order
+    EXPECT_FALSE(s.interleaved());
+    s = {{0}, {1}, {}, 0, 0};  // one degree of freedom
+    EXPECT_FALSE(s.interleaved());
+}

@@ -74,6 +74,41 @@ void LinearImplicitExtrapolation::prepare_first_coupling(const Eigen::VectorXd& 
     coupling_jacobian_ = jacobians_;
 }
 
+// The web's layout (SecondOrderStructure::interleaved): the same operations as the indexed loops
+// of substep(), in the same order per entry, over the two runs; restrict-qualified, so they
+// vectorise. r = h f (+ h2 f_t when f_t is given).
+void LinearImplicitExtrapolation::gather_interleaved(double h, const Eigen::VectorXd& f, double h2,
+                                                     const Eigen::VectorXd* f_t, double* __restrict rv,
+                                                     double* __restrict rq) const {
+    const int m = static_cast<int>(second_.v.size()) / 2;
+    const int vx = second_.v[0], vy = second_.v[1], qx = second_.q[0], qy = second_.q[1];
+    const double* __restrict g = f.data();
+    if (f_t) {
+        const double* __restrict gt = f_t->data();
+        for (int i = 0; i < m; ++i) {
+            rv[2 * i] = h * g[vx + i] + h2 * gt[vx + i], rv[2 * i + 1] = h * g[vy + i] + h2 * gt[vy + i];
+            rq[2 * i] = h * g[qx + i] + h2 * gt[qx + i], rq[2 * i + 1] = h * g[qy + i] + h2 * gt[qy + i];
+        }
+    } else
+        for (int i = 0; i < m; ++i) {
+            rv[2 * i] = h * g[vx + i], rv[2 * i + 1] = h * g[vy + i];
+            rq[2 * i] = h * g[qx + i], rq[2 * i + 1] = h * g[qy + i];
+        }
+}
+
+void LinearImplicitExtrapolation::scatter_interleaved(double hm, const double* __restrict rv,
+                                                      const double* __restrict rq, Eigen::VectorXd& out) const {
+    const int m = static_cast<int>(second_.v.size()) / 2;
+    double* __restrict ovx = out.data() + second_.v[0];
+    double* __restrict ovy = out.data() + second_.v[1];
+    double* __restrict oqx = out.data() + second_.q[0];
+    double* __restrict oqy = out.data() + second_.q[1];
+    for (int i = 0; i < m; ++i) {
+        ovx[i] += rv[2 * i], ovy[i] += rv[2 * i + 1];
+        oqx[i] += rq[2 * i] + hm * rv[2 * i], oqy[i] += rq[2 * i + 1] + hm * rv[2 * i + 1];
+    }
+}
+
 void LinearImplicitExtrapolation::substep(double h, double hm, const Eigen::VectorXd& f, bool first_substep,
                                           Eigen::VectorXd& out) {
     // (I - h J) delta = r with r = h f(t_m, y_m) + h^2 df/dt: the linearly implicit Euler of the
@@ -99,7 +134,9 @@ void LinearImplicitExtrapolation::substep(double h, double hm, const Eigen::Vect
     double* rv = rhs_v_.data();
     double* rq = rhs_banded_.data();
     const double h2 = h * hm;
-    if (time_dependent_) {
+    if (interleaved_) {
+        gather_interleaved(h, f, h2, time_dependent_ ? &f_t_ : nullptr, rv, rq);
+    } else if (time_dependent_) {
         for (int b = 0; b < n; ++b) {
             rv[b] = h * f[v[b]] + h2 * f_t_[v[b]];
             rq[b] = h * f[q[b]] + h2 * f_t_[q[b]];
@@ -123,10 +160,12 @@ void LinearImplicitExtrapolation::substep(double h, double hm, const Eigen::Vect
         for (std::size_t o = 0; o < second_.other.size(); ++o) rhs_v_ += (hm * r_other(o)) * other_columns_[o];
     }
     M_->solve(rv);
-    for (int b = 0; b < n; ++b) {
-        out[v[b]] += rv[b];
-        out[q[b]] += rq[b] + hm * rv[b];
-    }
+    if (interleaved_) scatter_interleaved(hm, rv, rq, out);
+    else
+        for (int b = 0; b < n; ++b) {
+            out[v[b]] += rv[b];
+            out[q[b]] += rq[b] + hm * rv[b];
+        }
     for (std::size_t o = 0; o < second_.other.size(); ++o) out[second_.other[o]] += r_other(o);
 }
 
@@ -235,6 +274,7 @@ bool LinearImplicitExtrapolation::update_structure(const OdeSystem& sys, const E
             s.upper == second_.upper)
             return false;
         second_ = std::move(s);
+        interleaved_ = second_.interleaved();
         rhs_banded_.resize(static_cast<int>(second_.v.size()));
         rhs_v_.resize(static_cast<int>(second_.v.size()));
         return true;
@@ -244,6 +284,7 @@ bool LinearImplicitExtrapolation::update_structure(const OdeSystem& sys, const E
     const bool same = !resized && second_.empty() && b.order == band_.order && b.lower == band_.lower &&
                       b.upper == band_.upper;
     second_ = {};
+    interleaved_ = false;
     if (same) return false;
     band_ = std::move(b);
     rhs_banded_.resize(static_cast<int>(band_.order.size()));

@@ -46,6 +46,9 @@ private:
     // order). first_substep: f is the line's f0, whose coupling term comes from the products
     // prepare_first_coupling formed.
     void substep(double h, double hm, const Eigen::VectorXd& f, bool first_substep, Eigen::VectorXd& out);
+    void gather_interleaved(double h, const Eigen::VectorXd& f, double h2, const Eigen::VectorXd* f_t, double* rv,
+                            double* rq) const;
+    void scatter_interleaved(double hm, const double* rv, const double* rq, Eigen::VectorXd& out) const;
     // K f0_q + D f0_other and the same of f_t (reduced form): every line's first substep starts
     // from f0, so its coupling term h K r_q + h D r_other is a multiple of these, formed once per
     // start and Jacobian instead of one banded product per line.
@@ -91,6 +94,7 @@ private:
     std::vector<long> lu_jacobian_;
     BandMatrix* M_ = nullptr;
     SecondOrderStructure second_;
+    bool interleaved_ = false;  // second_.interleaved(), kept with it
     BandMatrix K_, C_;
     std::vector<Eigen::VectorXd> other_columns_;
     Eigen::VectorXd rhs_v_;

@@ -25,6 +25,15 @@ struct SecondOrderStructure {
     std::vector<int> q, v, other;
     int lower = 0, upper = 0;
     bool empty() const { return q.empty(); }
+    // True if q and v each interleave two contiguous runs, q[2i + a] = q[a] + i (the web's x and
+    // y): a stepper's gathers and scatters can then run on the runs, without index loads.
+    bool interleaved() const {
+        if (q.size() != v.size() || q.size() % 2 != 0) return false;
+        for (std::size_t i = 0; 2 * i < q.size(); ++i)
+            for (std::size_t a = 0; a < 2; ++a)
+                if (q[2 * i + a] != q[a] + static_cast<int>(i) || v[2 * i + a] != v[a] + static_cast<int>(i)) return false;
+        return true;
+    }
 };
 
 class OdeSystem {
