@@ -266,13 +266,12 @@ constexpr int kMaxRepeatAge = 3;
 }  // namespace
 
 bool LinearImplicitExtrapolation::update_structure(const OdeSystem& sys, const Eigen::VectorXd& y) {
-    const bool resized = y.size() != dim_;
+    // Only a new layout can bring a new structure (OdeSystem): asking every step built the web's
+    // index lists anew each time (about 1 % of the samples of 0.1 s of (b) at N = 160).
+    if (y.size() == dim_) return false;
     dim_ = y.size();
     SecondOrderStructure s = sys.second_order_structure();
     if (!s.empty()) {
-        if (!resized && s.q == second_.q && s.v == second_.v && s.other == second_.other && s.lower == second_.lower &&
-            s.upper == second_.upper)
-            return false;
         second_ = std::move(s);
         interleaved_ = second_.interleaved();
         rhs_banded_.resize(static_cast<int>(second_.v.size()));
@@ -281,11 +280,8 @@ bool LinearImplicitExtrapolation::update_structure(const OdeSystem& sys, const E
     }
     BandStructure b = sys.band_structure();
     if (b.order.empty()) throw std::logic_error("linear implicit extrapolation needs a banded system");
-    const bool same = !resized && second_.empty() && b.order == band_.order && b.lower == band_.lower &&
-                      b.upper == band_.upper;
     second_ = {};
     interleaved_ = false;
-    if (same) return false;
     band_ = std::move(b);
     rhs_banded_.resize(static_cast<int>(band_.order.size()));
     return true;

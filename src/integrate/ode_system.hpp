@@ -66,6 +66,8 @@ public:
     // False when the derivative depends on t only through the state (no inputs in time): the
     // linearly implicit stepper then needs no df/dt.
     virtual bool depends_on_time() const { return true; }
+    // The structures, like state_scales(), may change only with the state's size (the layout):
+    // steppers ask for them again only then.
     virtual BandStructure band_structure() const { return {}; }
     virtual SecondOrderStructure second_order_structure() const { return {}; }
     // The Jacobian of a second-order system at (t, y) in second_order_structure()'s order:

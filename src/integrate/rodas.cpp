@@ -59,11 +59,10 @@ constexpr double kEventMarginShare = 0.1;
 Rodas::Rodas(const Options& options) : opt_(options), h_next_(options.first_step_s) {}
 
 void Rodas::update_structure(const OdeSystem& sys, const Eigen::VectorXd& y) {
-    const bool resized = y.size() != dim_;
+    if (y.size() == dim_) return;  // only a new layout brings a new structure (OdeSystem)
     dim_ = y.size();
     SecondOrderStructure s = sys.second_order_structure();
     if (!s.empty()) {
-        if (!resized && s.q == second_.q && s.v == second_.v && s.other == second_.other) return;
         second_ = std::move(s);
         rhs_v_.resize(static_cast<int>(second_.v.size()));
         rhs_q_.resize(static_cast<int>(second_.v.size()));
