@@ -3,7 +3,7 @@
 # ctest labels "fast" (each commit, about a minute), "medium" (figure checks of about a minute
 # each) and "stress" (the stability grid): a few minutes on 2 cores.
 #   bash scripts/test.sh --long   every label, "long" too (the paper's scheme over the Fig 13-16
-#                                 transients and at N = 160: about 35 minutes of CPU)
+#                                 transients and at N = 160: about 31 minutes of CPU)
 # `ctest --test-dir build -L fast` runs the fast label alone.
 set -euo pipefail
 cd "$(dirname "$0")/.."

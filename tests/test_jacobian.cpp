@@ -149,4 +149,8 @@ TEST(WebJacobian, TheWebsOrderInterleavesItsTwoRuns) {
     EXPECT_FALSE(s.interleaved());
     s = {{0}, {1}, {}, 0, 0};  // one degree of freedom
     EXPECT_FALSE(s.interleaved());
+    s = {{2, 4, 3, 5}, {6, 8, 7, 9}, {}, 3, 3};  // runs (2, 3), (4, 5), (6, 7), (8, 9): apart
+    EXPECT_TRUE(s.interleaved());
+    s = {{2, 3, 3, 4}, {6, 8, 7, 9}, {}, 3, 3};  // x's run (2, 3) and y's (3, 4) overlap
+    EXPECT_FALSE(s.interleaved());
 }

@@ -26,12 +26,18 @@ struct SecondOrderStructure {
     int lower = 0, upper = 0;
     bool empty() const { return q.empty(); }
     // True if q and v each interleave two contiguous runs, q[2i + a] = q[a] + i (the web's x and
-    // y): a stepper's gathers and scatters can then run on the runs, without index loads.
+    // y), the four runs apart: a stepper's gathers and scatters can then run on the runs, without
+    // index loads.
     bool interleaved() const {
-        if (q.size() != v.size() || q.size() % 2 != 0) return false;
-        for (std::size_t i = 0; 2 * i < q.size(); ++i)
-            for (std::size_t a = 0; a < 2; ++a)
-                if (q[2 * i + a] != q[a] + static_cast<int>(i) || v[2 * i + a] != v[a] + static_cast<int>(i)) return false;
+        if (q.empty() || q.size() != v.size() || q.size() % 2 != 0) return false;
+        const int m = static_cast<int>(q.size() / 2);
+        for (int i = 0; i < m; ++i)
+            for (int a = 0; a < 2; ++a)
+                if (q[2 * i + a] != q[a] + i || v[2 * i + a] != v[a] + i) return false;
+        const int first[4] = {q[0], q[1], v[0], v[1]};
+        for (int r = 0; r < 4; ++r)
+            for (int s = r + 1; s < 4; ++s)
+                if (first[r] < first[s] + m && first[s] < first[r] + m) return false;
         return true;
     }
 };
