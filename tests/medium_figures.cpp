@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <utility>
 #include <vector>
 
 #include "figure_runs.hpp"
