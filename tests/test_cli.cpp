@@ -131,9 +131,10 @@ TEST(Cli, RunWritesTheContractedFiles) {
 }
 
 TEST(Cli, BucklingExperimentReportsFxAndYR) {
+    const fs::path dir = scratch_dir("buckling");
     const CommandResult r = run_opendraw(OPENDRAW_SOURCE_DIR, "run scenes/appendix_buckling.yaml --out " +
-                                                                  (scratch_dir("buckling") / "b").string() +
-                                                                  " --set buckling.nodes=11");
+                                                                  (dir / "b").string() + " --set buckling.nodes=11");
+    fs::remove_all(dir);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("yR = 8.958637"), std::string::npos) << r.output;  // Table 2, N = 11
 }
