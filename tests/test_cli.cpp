@@ -85,6 +85,21 @@ TEST(Cli, BadInputLeavesAPreviousRunUntouched) {
     fs::remove_all(dir);
 }
 
+TEST(Cli, HelpPrintsTheUsageAndRunsNothing) {
+    const fs::path dir = scratch_dir("help");
+    write_text(dir / "ok.yaml", "name: ok\n");
+    for (const std::string args : {"--help", "-h", "help", "run ok.yaml --help", "diff --help", "sweep -h"}) {
+        const CommandResult r = run_opendraw(dir, args);
+        EXPECT_EQ(r.exit_code, 0) << args;
+        EXPECT_NE(r.output.find("usage: opendraw run SCENE.yaml"), std::string::npos) << args;
+        EXPECT_NE(r.output.find("opendraw diff A.png B.png [--tolerance PERCENT] [--threshold LEVELS]"), std::string::npos)
+            << args;
+    }
+    EXPECT_FALSE(fs::exists(dir / "renders"));
+    EXPECT_EQ(run_opendraw(dir, "--frobnicate").exit_code, 2);
+    fs::remove_all(dir);
+}
+
 TEST(Cli, UnknownOptionAndMissingFile) {
     const fs::path dir = scratch_dir("flags");
     CommandResult r = run_opendraw(dir, "run missing.yaml --out o");

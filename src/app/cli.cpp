@@ -9,7 +9,8 @@ const char* const kUsage =
     "       opendraw validate SCENE.yaml|SWEEP.sweep.yaml [--set KEY=VALUE ...]\n"
     "       opendraw sweep SWEEP.yaml [--out DIR] [--set KEY=VALUE ...] [--jobs J] [--shard I/N | --merge | --plots-only]\n"
     "                                 [--render] [--quiet]\n"
-    "       opendraw diff A.png B.png [--tolerance T] [--out DIFF.png]\n";
+    "       opendraw diff A.png B.png [--tolerance PERCENT] [--threshold LEVELS] [--out DIFF.png]\n"
+    "       opendraw --help\n";
 
 namespace {
 

@@ -11,6 +11,14 @@
 
 int main(int argc, char** argv) {
     using namespace opendraw;
+    // --help or -h anywhere, or `help` as the command: the usage on stdout, exit 0, nothing run.
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--help" || arg == "-h" || (i == 1 && arg == "help")) {
+            std::fputs(kUsage, stdout);
+            return 0;
+        }
+    }
     if (argc >= 2 && std::string(argv[1]) == "diff") return diff_command(argc - 2, argv + 2);
     CliArgs args;
     try {
