@@ -87,8 +87,9 @@ TEST(Figures, Fig16_DrawStopsTheRunaway) {
 // The threshold duration therefore lies between 5 and 7 s (the paper: between 7 and 8 s). The
 // 6 s case lies on it and is not pinned: it recovers in the default build, and runs away when
 // only the rounding changes (-march=native, or a turn angle 2 ulp off; README, "Rounding alone
-// moves Fig 15's 6 s case and Fig 13's 3 s and 4 s cases"). The 5 s case returned to phi1 = 0.94 deg by 30 s in both builds.
-// The 7 s case is cut at 40 s, where the trend is already 20 s long.
+// moves Fig 15's 6 s case and Fig 13's 3 s and 4 s cases"). The 5 s case returned to
+// phi1 = 0.94 deg by 30 s in both builds. The 7 s case is cut at 40 s, where the trend is already
+// 20 s long.
 TEST(Figures, Fig15_5sGrammageReturns) {
     EXPECT_TRUE(recovery(run_sweep_case("fig15_grammage", 0, {"perturbations.0.duration_s=5"}), 5.0).returned());
 }
