@@ -48,7 +48,7 @@ Trend trend(const Trace& t, const char* label) {
 // by the 5 s case's measure it has not run away by the run's end, 45 s.
 TEST(Figures, Fig13_4sDropHasNotRunAwayBy45s) {
     const Outcome o = run_sweep_case("fig13_modulus_drop", 1);
-    recovery(o, 5.0);
+    recovery(o, 5.0);  // printed only: the end state the README quotes
     const Trend r = trend(o.trace, "4 s drop");
     EXPECT_FALSE(r.eps_creeps_up());
     EXPECT_FALSE(r.phi1_falls());
