@@ -60,13 +60,14 @@ LinearImplicitExtrapolation::LinearImplicitExtrapolation(const Options& options)
 }
 
 void LinearImplicitExtrapolation::prepare_first_coupling(const Eigen::VectorXd& f0) {
-    if (second_.empty() || (coupling_start_ == &f0 && coupling_jacobian_ == jacobians_)) return;
-    const int n = static_cast<int>(second_.v.size());
+    if (!jac_.reduced() || (coupling_start_ == &f0 && coupling_jacobian_ == jacobians_)) return;
+    const SecondOrderStructure& second = jac_.second();
+    const int n = static_cast<int>(second.v.size());
     auto coupling = [&](const Eigen::VectorXd& g, Eigen::VectorXd& out) {
-        for (int b = 0; b < n; ++b) rhs_banded_[b] = g[second_.q[b]];
+        for (int b = 0; b < n; ++b) rhs_banded_[b] = g[second.q[b]];
         out.setZero(n);
-        K_.multiply_add(1.0, rhs_banded_.data(), out.data());
-        for (std::size_t o = 0; o < second_.other.size(); ++o) out += g[second_.other[o]] * other_columns_[o];
+        jac_.K().multiply_add(1.0, rhs_banded_.data(), out.data());
+        for (std::size_t o = 0; o < second.other.size(); ++o) out += g[second.other[o]] * jac_.other_columns()[o];
     };
     coupling(f0, coupling_f0_);
     if (time_dependent_) coupling(f_t_, coupling_ft_);
@@ -80,8 +81,9 @@ void LinearImplicitExtrapolation::prepare_first_coupling(const Eigen::VectorXd& 
 void LinearImplicitExtrapolation::gather_interleaved(double h, const Eigen::VectorXd& f, double h2,
                                                      const Eigen::VectorXd* f_t, double* __restrict rv,
                                                      double* __restrict rq) const {
-    const int m = static_cast<int>(second_.v.size()) / 2;
-    const int vx = second_.v[0], vy = second_.v[1], qx = second_.q[0], qy = second_.q[1];
+    const SecondOrderStructure& second = jac_.second();
+    const int m = static_cast<int>(second.v.size()) / 2;
+    const int vx = second.v[0], vy = second.v[1], qx = second.q[0], qy = second.q[1];
     const double* __restrict g = f.data();
     if (f_t) {
         const double* __restrict gt = f_t->data();
@@ -98,11 +100,12 @@ void LinearImplicitExtrapolation::gather_interleaved(double h, const Eigen::Vect
 
 void LinearImplicitExtrapolation::scatter_interleaved(double hm, const double* __restrict rv,
                                                       const double* __restrict rq, Eigen::VectorXd& out) const {
-    const int m = static_cast<int>(second_.v.size()) / 2;
-    double* __restrict ovx = out.data() + second_.v[0];
-    double* __restrict ovy = out.data() + second_.v[1];
-    double* __restrict oqx = out.data() + second_.q[0];
-    double* __restrict oqy = out.data() + second_.q[1];
+    const SecondOrderStructure& second = jac_.second();
+    const int m = static_cast<int>(second.v.size()) / 2;
+    double* __restrict ovx = out.data() + second.v[0];
+    double* __restrict ovy = out.data() + second.v[1];
+    double* __restrict oqx = out.data() + second.q[0];
+    double* __restrict oqy = out.data() + second.q[1];
     for (int i = 0; i < m; ++i) {
         ovx[i] += rv[2 * i], ovy[i] += rv[2 * i + 1];
         oqx[i] += rq[2 * i] + hm * rv[2 * i], oqy[i] += rq[2 * i + 1] + hm * rv[2 * i + 1];
@@ -115,22 +118,24 @@ void LinearImplicitExtrapolation::substep(double h, double hm, const Eigen::Vect
     // system with time as a state, which keeps the extrapolation's error expansion for
     // time-dependent inputs. With matrices made for hm != h (the refinement's W-method,
     // W = (hm / h) J, hm within kMatrixReuse of h) the time column scales alike: h hm df/dt.
-    if (second_.empty()) {
+    if (!jac_.reduced()) {
         if (time_dependent_) delta_ = h * f + (h * hm) * f_t_;
         else delta_ = h * f;
-        const int dim = static_cast<int>(band_.order.size());
-        for (int b = 0; b < dim; ++b) rhs_banded_[b] = delta_[band_.order[b]];
+        const std::vector<int>& order = jac_.band().order;
+        const int dim = static_cast<int>(order.size());
+        for (int b = 0; b < dim; ++b) rhs_banded_[b] = delta_[order[b]];
         M_->solve(rhs_banded_.data());
-        for (int b = 0; b < dim; ++b) out[band_.order[b]] += rhs_banded_[b];
+        for (int b = 0; b < dim; ++b) out[order[b]] += rhs_banded_[b];
         return;
     }
     // With J = [[0, I, 0], [K, C, D], [0, 0, 0]] for (q, v, other):
     //   d_other = r_other,  (I - h C - h^2 K) d_v = r_v + h K r_q + h D r_other,  d_q = r_q + h d_v
     // (h the matrix's hm throughout). r is gathered from f (and f_t) straight into the reduced
     // order, and d added into out.
-    const int n = static_cast<int>(second_.v.size());
-    const int* v = second_.v.data();
-    const int* q = second_.q.data();
+    const SecondOrderStructure& second = jac_.second();
+    const int n = static_cast<int>(second.v.size());
+    const int* v = second.v.data();
+    const int* q = second.q.data();
     double* rv = rhs_v_.data();
     double* rq = rhs_banded_.data();
     const double h2 = h * hm;
@@ -148,7 +153,7 @@ void LinearImplicitExtrapolation::substep(double h, double hm, const Eigen::Vect
         }
     }
     auto r_other = [&](std::size_t o) {
-        const int i = second_.other[o];
+        const int i = second.other[o];
         return time_dependent_ ? h * f[i] + h2 * f_t_[i] : h * f[i];
     };
     if (first_substep) {
@@ -156,8 +161,8 @@ void LinearImplicitExtrapolation::substep(double h, double hm, const Eigen::Vect
         rhs_v_ += (hm * h) * coupling_f0_;
         if (time_dependent_) rhs_v_ += (hm * h2) * coupling_ft_;
     } else {
-        K_.multiply_add(hm, rq, rv);
-        for (std::size_t o = 0; o < second_.other.size(); ++o) rhs_v_ += (hm * r_other(o)) * other_columns_[o];
+        jac_.K().multiply_add(hm, rq, rv);
+        for (std::size_t o = 0; o < second.other.size(); ++o) rhs_v_ += (hm * r_other(o)) * jac_.other_columns()[o];
     }
     M_->solve(rv);
     if (interleaved_) scatter_interleaved(hm, rv, rq, out);
@@ -166,7 +171,7 @@ void LinearImplicitExtrapolation::substep(double h, double hm, const Eigen::Vect
             out[v[b]] += rv[b];
             out[q[b]] += rq[b] + hm * rv[b];
         }
-    for (std::size_t o = 0; o < second_.other.size(); ++o) out[second_.other[o]] += r_other(o);
+    for (std::size_t o = 0; o < second.other.size(); ++o) out[second.other[o]] += r_other(o);
 }
 
 bool LinearImplicitExtrapolation::line(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0,
@@ -178,8 +183,7 @@ bool LinearImplicitExtrapolation::line(OdeSystem& sys, double t, const Eigen::Ve
     // under a reused Jacobian (dt_max-bound runs) factor nothing.
     M_ = &lines_lu_[j];
     if (lu_h_[j] != hm || lu_jacobian_[j] != jacobians_) {
-        if (second_.empty()) M_->assign_identity_minus(hm, J_);
-        else M_->assign_identity_minus(hm, C_, hm * hm, K_);
+        jac_.assemble(hm, *M_);
         lu_h_[j] = hm;
         lu_jacobian_[j] = jacobians_;
         if (!M_->factor()) {
@@ -266,37 +270,19 @@ constexpr int kMaxRepeatAge = 3;
 }  // namespace
 
 bool LinearImplicitExtrapolation::update_structure(const OdeSystem& sys, const Eigen::VectorXd& y) {
-    // Only a new layout can bring a new structure (OdeSystem): asking every step built the web's
-    // index lists anew each time (about 1 % of the samples of 0.1 s of (b) at N = 160).
-    if (y.size() == dim_) return false;
-    dim_ = y.size();
-    SecondOrderStructure s = sys.second_order_structure();
-    if (!s.empty()) {
-        second_ = std::move(s);
-        interleaved_ = second_.interleaved();
-        rhs_banded_.resize(static_cast<int>(second_.v.size()));
-        rhs_v_.resize(static_cast<int>(second_.v.size()));
-        return true;
-    }
-    BandStructure b = sys.band_structure();
-    if (b.order.empty()) throw std::logic_error("linear implicit extrapolation needs a banded system");
-    second_ = {};
-    interleaved_ = false;
-    band_ = std::move(b);
-    rhs_banded_.resize(static_cast<int>(band_.order.size()));
+    if (!jac_.update_structure(sys, y, "linear implicit extrapolation")) return false;
+    const SecondOrderStructure& second = jac_.second();
+    interleaved_ = second.interleaved();
+    const int n = static_cast<int>(jac_.reduced() ? second.v.size() : jac_.band().order.size());
+    rhs_banded_.resize(n);
+    if (jac_.reduced()) rhs_v_.resize(n);
     return true;
 }
 
 void LinearImplicitExtrapolation::compute_jacobian(OdeSystem& sys, double t, const Eigen::VectorXd& y,
                                                    const Eigen::VectorXd& f0) {
     ++jacobians_;
-    analytic_jacobian_ = false;
-    if (!second_.empty()) {
-        analytic_jacobian_ = !differences_only_ && sys.second_order_jacobian(t, y, K_, C_, other_columns_);
-        if (!analytic_jacobian_)
-            rhs_ += second_order_fd_jacobian(sys, t, y, f0, second_, scales_, K_, C_, other_columns_, work_y_, work_f_);
-    } else
-        rhs_ += banded_fd_jacobian(sys, t, y, f0, band_, scales_, J_, work_y_, work_f_);
+    rhs_ += jac_.compute(sys, t, y, f0, scales_, differences_only_);
     jacobian_age_ = 0;
 }
 
@@ -315,7 +301,7 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
     // factors too, for up to kMaxRepeatAge steps while the error model allows it.
     const bool repeats = H == last_step_s_;
     bool fresh = update_structure(sys, y) || jacobian_age_ < 0 || jacobian_age_ >= kMaxJacobianAge ||
-                 (analytic_jacobian_ && (!repeats || jacobian_age_ >= kMaxRepeatAge));
+                 (jac_.analytic() && (!repeats || jacobian_age_ >= kMaxRepeatAge));
     // The step control aims line k's error at kSafe1 kSafe2^k; the model's fit, made at another
     // step and perhaps another line, is held to that.
     const double fresh_expected = std::min(fresh_part(k_, H), kSafe1 * std::pow(kSafe2, k_));

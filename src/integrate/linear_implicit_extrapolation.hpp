@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "integrate/banded.hpp"
+#include "integrate/banded_jacobian.hpp"
 #include "integrate/stepper.hpp"
 
 namespace opendraw {
@@ -53,7 +54,8 @@ private:
     // from f0, so its coupling term h K r_q + h D r_other is a multiple of these, formed once per
     // start and Jacobian instead of one banded product per line.
     void prepare_first_coupling(const Eigen::VectorXd& f0);
-    // Takes the system's band structure; true if it differs from the one the Jacobian was made for.
+    // Takes the system's band structure (jac_) and sizes the solves' buffers; true if it differs
+    // from the one the Jacobian was made for.
     bool update_structure(const OdeSystem& sys, const Eigen::VectorXd& y);
     void compute_jacobian(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0);
     // Scaled RMS of T_[0] - T_[1] (of T_{j,j} - T_{j,j-1} after line j), against rtol.
@@ -65,7 +67,6 @@ private:
 
     Options opt_;
     bool differences_only_ = false;
-    bool analytic_jacobian_ = false;  // the last Jacobian came from the system, not differences
     int k_;      // target line of the convergence window k-1, k, k+1
     int k_top_;  // largest target line
     double h_next_;
@@ -83,20 +84,15 @@ private:
     int jacobian_age_ = -1;
     std::vector<double> fresh_error_;
     double stale_error_ = 0.0;
-    Eigen::Index dim_ = -1;
     // Full banded form, or the reduced form of a second-order system (solve for v only).
-    BandStructure band_;
-    BandMatrix J_;
+    BandedJacobian jac_;
     // I - h J (or its reduced form) of each line, factored, with the h and the Jacobian (its
     // serial number, jacobians_) it was made for; M_ is the one the solves use.
     std::vector<BandMatrix> lines_lu_;
     std::vector<double> lu_h_;
     std::vector<long> lu_jacobian_;
     BandMatrix* M_ = nullptr;
-    SecondOrderStructure second_;
-    bool interleaved_ = false;  // second_.interleaved(), kept with it
-    BandMatrix K_, C_;
-    std::vector<Eigen::VectorXd> other_columns_;
+    bool interleaved_ = false;  // jac_.second().interleaved(), kept with it
     Eigen::VectorXd rhs_v_;
     Eigen::VectorXd coupling_f0_, coupling_ft_;
     const Eigen::VectorXd* coupling_start_ = nullptr;  // the f0 they were formed from (nullptr: none)

@@ -59,58 +59,45 @@ constexpr double kEventMarginShare = 0.1;
 Rodas::Rodas(const Options& options) : opt_(options), h_next_(options.first_step_s) {}
 
 void Rodas::update_structure(const OdeSystem& sys, const Eigen::VectorXd& y) {
-    if (y.size() == dim_) return;  // only a new layout brings a new structure (OdeSystem)
-    dim_ = y.size();
-    SecondOrderStructure s = sys.second_order_structure();
-    if (!s.empty()) {
-        second_ = std::move(s);
-        rhs_v_.resize(static_cast<int>(second_.v.size()));
-        rhs_q_.resize(static_cast<int>(second_.v.size()));
-        return;
-    }
-    second_ = {};
-    band_ = sys.band_structure();
-    if (band_.order.empty()) throw std::logic_error("rodas needs a banded system");
-    rhs_v_.resize(static_cast<int>(band_.order.size()));
+    if (!jac_.update_structure(sys, y, "rodas")) return;
+    const int n = static_cast<int>(jac_.reduced() ? jac_.second().v.size() : jac_.band().order.size());
+    rhs_v_.resize(n);
+    if (jac_.reduced()) rhs_q_.resize(n);
 }
 
 void Rodas::compute_jacobian(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0) {
     ++jacobians_;
     factored_for_ = 0.0;
-    if (!second_.empty()) {
-        if (!sys.second_order_jacobian(t, y, K_, C_, other_columns_))
-            rhs_ += second_order_fd_jacobian(sys, t, y, f0, second_, scales_, K_, C_, other_columns_, work_y_, work_f_);
-    } else {
-        rhs_ += banded_fd_jacobian(sys, t, y, f0, band_, scales_, J_, work_y_, work_f_);
-    }
+    rhs_ += jac_.compute(sys, t, y, f0, scales_);
 }
 
 bool Rodas::factor(double a) {
     if (factored_for_ == a) return true;
-    if (second_.empty()) M_.assign_identity_minus(a, J_);
-    else M_.assign_identity_minus(a, C_, a * a, K_);
+    jac_.assemble(a, M_);
     factored_for_ = M_.factor() ? a : 0.0;
     return factored_for_ != 0.0;
 }
 
 void Rodas::solve(double a, Eigen::VectorXd& x) {
-    if (second_.empty()) {
-        const int dim = static_cast<int>(band_.order.size());
-        for (int b = 0; b < dim; ++b) rhs_v_[b] = x[band_.order[b]];
+    if (!jac_.reduced()) {
+        const std::vector<int>& order = jac_.band().order;
+        const int dim = static_cast<int>(order.size());
+        for (int b = 0; b < dim; ++b) rhs_v_[b] = x[order[b]];
         M_.solve(rhs_v_.data());
-        for (int b = 0; b < dim; ++b) x[band_.order[b]] = rhs_v_[b];
+        for (int b = 0; b < dim; ++b) x[order[b]] = rhs_v_[b];
         return;
     }
     // With J = [[0, I, 0], [K, C, D], [0, 0, 0]] for (q, v, other), (I - a J) x = r is
     //   x_other = r_other,  (I - a C - a^2 K) x_v = r_v + a K r_q + a D r_other,  x_q = r_q + a x_v.
-    const int n = static_cast<int>(second_.v.size());
-    const int* v = second_.v.data();
-    const int* q = second_.q.data();
+    const SecondOrderStructure& second = jac_.second();
+    const int n = static_cast<int>(second.v.size());
+    const int* v = second.v.data();
+    const int* q = second.q.data();
     double* rv = rhs_v_.data();
     double* rq = rhs_q_.data();
     for (int b = 0; b < n; ++b) rv[b] = x[v[b]], rq[b] = x[q[b]];
-    K_.multiply_add(a, rq, rv);
-    for (std::size_t o = 0; o < second_.other.size(); ++o) rhs_v_ += (a * x[second_.other[o]]) * other_columns_[o];
+    jac_.K().multiply_add(a, rq, rv);
+    for (std::size_t o = 0; o < second.other.size(); ++o) rhs_v_ += (a * x[second.other[o]]) * jac_.other_columns()[o];
     M_.solve(rv);
     for (int b = 0; b < n; ++b) {
         x[v[b]] = rv[b];
@@ -176,6 +163,7 @@ Stepper::Result Rodas::step(OdeSystem& sys, double t, Eigen::VectorXd& y, const 
     // A change of the state's size is an event's restart (a node released or attached): its
     // transient wants a step of its own, not the one before the event.
     const int restart = dim_ < 0 || y.size() == dim_ ? -1 : (y.size() > dim_ ? 0 : 1);
+    dim_ = y.size();
     update_structure(sys, y);
     dt_max = std::min(dt_max, sys.max_step_s());  // the system's events' resolution
     double H = std::min(h_next_, dt_max);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "integrate/banded.hpp"
+#include "integrate/banded_jacobian.hpp"
 #include "integrate/event_location.hpp"
 #include "integrate/stepper.hpp"
 
@@ -52,14 +53,12 @@ private:
     bool time_dependent_ = false;
     // The accepted first step after the state grew [0] or shrank [1] (0: none yet).
     double restart_step_s_[2] = {0.0, 0.0};
-    Eigen::Index dim_ = -1;
-    BandStructure band_;
-    SecondOrderStructure second_;
-    BandMatrix J_, K_, C_, M_;
-    std::vector<Eigen::VectorXd> other_columns_;
+    Eigen::Index dim_ = -1;  // the state's size at the last step
+    BandedJacobian jac_;
+    BandMatrix M_;
     double factored_for_ = 0.0;  // the a of M_'s factors (0: none)
     std::array<Eigen::VectorXd, kStages> k_;
-    Eigen::VectorXd f_t_, stage_y_, stage_f_, rhs_v_, rhs_q_, scales_, y_new_, f1_, work_y_, work_f_;
+    Eigen::VectorXd f_t_, stage_y_, stage_f_, rhs_v_, rhs_q_, scales_, y_new_, f1_, work_f_;
     EventScratch events_;
 };
 
