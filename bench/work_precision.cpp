@@ -83,19 +83,30 @@ void print_table(const std::string& title, const std::vector<Row>& rows) {
 }
 
 // Log-log plot of eps_T error against wall time, one polyline per method.
-void plot(const std::string& path, const std::string& title, const std::vector<Row>& rows) {
+// A target of issue 4 that a plot marks: dashed lines at the wall time and the error it asks for.
+struct PlotTarget {
+    double wall_s = 0, err = 0;  // 0: none
+};
+
+// Error against wall time per method. Rows that all carry window means ((c)) are plotted by them,
+// the target's measure; the others by the max error in eps_T.
+void plot(const std::string& path, const std::string& title, const std::vector<Row>& rows, PlotTarget target = {}) {
     const int W = 1000, H = 600, ml = 90, mr = 300, mt = 50, mb = 70;
+    const bool windows = !rows.empty() && std::all_of(rows.begin(), rows.end(), [](const Row& r) { return r.err_window_eps >= 0; });
+    auto err = [&](const Row& r) { return windows ? r.err_window_eps : r.err_eps; };
     cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
     cairo_t* cr = cairo_create(surf);
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
     double tmin = 1e300, tmax = 0, emin = 1e300, emax = 0;
     for (const Row& r : rows) {
-        if (r.err_eps <= 0 || !std::isfinite(r.err_eps)) continue;
+        if (err(r) <= 0 || !std::isfinite(err(r))) continue;
         tmin = std::min(tmin, r.wall_s), tmax = std::max(tmax, r.wall_s);
-        emin = std::min(emin, r.err_eps), emax = std::max(emax, r.err_eps);
+        emin = std::min(emin, err(r)), emax = std::max(emax, err(r));
     }
     if (tmax <= 0) return;
+    if (target.wall_s > 0) tmin = std::min(tmin, target.wall_s), tmax = std::max(tmax, target.wall_s);
+    if (target.err > 0) emin = std::min(emin, target.err), emax = std::max(emax, 10 * target.err);  // its line inside
     const double lt0 = std::floor(std::log10(tmin)), lt1 = std::ceil(std::log10(tmax));
     const double le0 = std::floor(std::log10(emin)), le1 = std::ceil(std::log10(emax));
     auto X = [&](double t) { return ml + (std::log10(t) - lt0) / std::max(1.0, lt1 - lt0) * (W - ml - mr); };
@@ -120,12 +131,23 @@ void plot(const std::string& path, const std::string& title, const std::vector<R
     cairo_move_to(cr, ml + 180, H - 25);
     cairo_show_text(cr, "wall time (s)");
     cairo_move_to(cr, 10, mt - 15);
-    cairo_show_text(cr, "max |error in eps_T(t)|");
-    cairo_move_to(cr, ml + 100, mt - 20);
+    cairo_show_text(cr, windows ? "max |error in 1 s window means of eps_T|" : "max |error in eps_T(t)|");
+    cairo_move_to(cr, ml + (windows ? 300 : 100), mt - 20);
     cairo_show_text(cr, title.c_str());
+    if (target.wall_s > 0 || target.err > 0) {
+        const double dash[] = {6, 4};
+        cairo_set_dash(cr, dash, 2, 0);
+        cairo_set_source_rgb(cr, 0.75, 0.1, 0.1);
+        if (target.wall_s > 0) cairo_move_to(cr, X(target.wall_s), mt), cairo_line_to(cr, X(target.wall_s), H - mb);
+        if (target.err > 0) cairo_move_to(cr, ml, Y(target.err)), cairo_line_to(cr, W - mr, Y(target.err));
+        cairo_stroke(cr);
+        cairo_set_dash(cr, nullptr, 0, 0);
+        cairo_move_to(cr, X(target.wall_s > 0 ? target.wall_s : std::pow(10, lt0)) + 6, Y(target.err > 0 ? target.err : emax) + 16);
+        cairo_show_text(cr, "target: below and left");
+    }
     std::map<std::string, std::vector<const Row*>> by;
     for (const Row& r : rows)
-        if (r.err_eps > 0 && std::isfinite(r.err_eps)) by[r.method].push_back(&r);
+        if (err(r) > 0 && std::isfinite(err(r))) by[r.method].push_back(&r);
     // Okabe-Ito, then black, grey and four darker tones: one colour per method up to fourteen (the
     // table of (a) has eleven).
     const double colors[][3] = {{0.90, 0.62, 0.0}, {0.34, 0.71, 0.91}, {0.0, 0.62, 0.45}, {0.94, 0.89, 0.26},
@@ -140,12 +162,12 @@ void plot(const std::string& path, const std::string& title, const std::vector<R
         cairo_set_line_width(cr, 2);
         std::sort(pts.begin(), pts.end(), [](const Row* a, const Row* b) { return a->wall_s < b->wall_s; });
         for (std::size_t i = 0; i < pts.size(); ++i) {
-            if (i == 0) cairo_move_to(cr, X(pts[i]->wall_s), Y(pts[i]->err_eps));
-            else cairo_line_to(cr, X(pts[i]->wall_s), Y(pts[i]->err_eps));
+            if (i == 0) cairo_move_to(cr, X(pts[i]->wall_s), Y(err(*pts[i])));
+            else cairo_line_to(cr, X(pts[i]->wall_s), Y(err(*pts[i])));
         }
         cairo_stroke(cr);
         for (const Row* p : pts) {
-            cairo_arc(cr, X(p->wall_s), Y(p->err_eps), 4, 0, 2 * M_PI);
+            cairo_arc(cr, X(p->wall_s), Y(err(*p)), 4, 0, 2 * M_PI);
             cairo_fill(cr);
         }
         const double ly = mt + 20 + 20 * li++;
@@ -680,8 +702,8 @@ std::vector<Row> scenario_c() {
     for (double rtol : {1e-5, 1e-6, 1e-7}) add("gbs k<=4", rtol, full_run(adaptive(IntegratorKind::gbs, 4, rtol)));
     add("dop853", 1e-5, full_run(adaptive(IntegratorKind::dop853, 4, 1e-5)));  // stability-bound: rtol barely matters
     for (double rtol : {1e-6, 1e-8}) add("rkc", rtol, full_run(adaptive(IntegratorKind::rkc, 4, rtol)));
-    for (double rtol : {1e-5, 1e-6}) add("seulex k<=10", rtol, full_run(adaptive(IntegratorKind::seulex, 10, rtol)));
-    for (double rtol : {1e-4, 1e-5}) add("rodas", rtol, full_run(adaptive(IntegratorKind::rodas, 0, rtol)));
+    for (double rtol : {1e-4, 1e-5, 1e-6}) add("seulex k<=10", rtol, full_run(adaptive(IntegratorKind::seulex, 10, rtol)));
+    for (double rtol : {1e-3, 1e-4, 1e-5}) add("rodas", rtol, full_run(adaptive(IntegratorKind::rodas, 0, rtol)));
     return rows;
 }
 
@@ -740,7 +762,7 @@ int main(int argc, char** argv) {
     if (which.find('c') != std::string::npos) {
         const auto rows = scenario_c();
         print_table("(c) Fig 13 transient, 30 s, N = 40 (reference: gbs 6 lines, rtol 1e-10)", rows);
-        plot("work_precision_c.png", "(c) Fig 13 transient, 30 s, N = 40", rows);
+        plot("work_precision_c.png", "(c) Fig 13 transient, 30 s, N = 40", rows, {.wall_s = 2.0, .err = 1e-5});
     }
     return 0;
 }
