@@ -82,14 +82,13 @@ void print_table(const std::string& title, const std::vector<Row>& rows) {
     std::fflush(stdout);
 }
 
-// Log-log plot of eps_T error against wall time, one polyline per method.
 // A target of issue 4 that a plot marks: dashed lines at the wall time and the error it asks for.
 struct PlotTarget {
     double wall_s = 0, err = 0;  // 0: none
 };
 
-// Error against wall time per method. Rows that all carry window means ((c)) are plotted by them,
-// the target's measure; the others by the max error in eps_T.
+// Log-log plot of error against wall time, one polyline per method. Rows that all carry window
+// means ((c)) are plotted by them, the target's measure; the others by the max error in eps_T.
 void plot(const std::string& path, const std::string& title, const std::vector<Row>& rows, PlotTarget target = {}) {
     const int W = 1000, H = 600, ml = 90, mr = 300, mt = 50, mb = 70;
     const bool windows = !rows.empty() && std::all_of(rows.begin(), rows.end(), [](const Row& r) { return r.err_window_eps >= 0; });
