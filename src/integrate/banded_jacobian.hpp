@@ -26,6 +26,8 @@ public:
     void assemble(double a, BandMatrix& M) const;
 
     bool reduced() const { return !second_.empty(); }
+    // Unknowns of the banded solves: v's count in the reduced form, else the whole state.
+    int unknowns() const { return static_cast<int>(reduced() ? second_.v.size() : band_.order.size()); }
     const SecondOrderStructure& second() const { return second_; }
     const BandStructure& band() const { return band_; }
     const BandMatrix& K() const { return K_; }

@@ -271,9 +271,8 @@ constexpr int kMaxRepeatAge = 3;
 
 bool LinearImplicitExtrapolation::update_structure(const OdeSystem& sys, const Eigen::VectorXd& y) {
     if (!jac_.update_structure(sys, y, "linear implicit extrapolation")) return false;
-    const SecondOrderStructure& second = jac_.second();
-    interleaved_ = second.interleaved();
-    const int n = static_cast<int>(jac_.reduced() ? second.v.size() : jac_.band().order.size());
+    interleaved_ = jac_.second().interleaved();
+    const int n = jac_.unknowns();
     rhs_banded_.resize(n);
     if (jac_.reduced()) rhs_v_.resize(n);
     return true;

@@ -60,7 +60,7 @@ Rodas::Rodas(const Options& options) : opt_(options), h_next_(options.first_step
 
 void Rodas::update_structure(const OdeSystem& sys, const Eigen::VectorXd& y) {
     if (!jac_.update_structure(sys, y, "rodas")) return;
-    const int n = static_cast<int>(jac_.reduced() ? jac_.second().v.size() : jac_.band().order.size());
+    const int n = jac_.unknowns();
     rhs_v_.resize(n);
     if (jac_.reduced()) rhs_q_.resize(n);
 }
