@@ -388,10 +388,6 @@ ScenarioA scenario_a(int nodes) {
 #ifdef OPENDRAW_HAVE_PEERS
     for (const std::string& method : peer_methods()) {
         for (double rtol : {1e-4, 1e-6, 1e-8, 1e-10}) {
-            // Explicit peers at N = 160 are stability-bound (their cost does not depend on rtol);
-            // rosenbrock4's dense LU takes minutes there below 1e-8.
-            if (nodes > 80 && (method == "odeint_dopri5" || method == "odeint_bulirsch_stoer") && rtol < 1e-6) continue;
-            if (nodes > 80 && method == "odeint_rosenbrock4" && rtol < 1e-8) continue;
             const PeerRun pr = median_timed([&] { return run_peer(method, *web->frozen, 0.0, y0, t_out, rtol); });
             Row row{method, rtol, pr.wall_s, pr.rhs, pr.jacobians, pr.steps, -1, -1, -1, pr.error};
             if (pr.error.empty()) errors(pr.at_outputs, row);
