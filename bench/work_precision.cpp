@@ -533,7 +533,7 @@ FullRun events_reference(Scene s, const WebState& start, double ref_rtol) {
 
 std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<double>& rtols, double ref_rtol,
                                  const std::vector<double>& re_step_factors,
-                                 [[maybe_unused]] const std::vector<double>& peer_rtols) {
+                                 [[maybe_unused]] const std::vector<double>& peer_rtols, bool seulex_only = false) {
     std::vector<Row> rows;
     const WebState start = settled_web(scene, t_start);
     // The reference, checked by seulex with 12 lines at 10 ref_rtol.
@@ -565,6 +565,7 @@ std::vector<Row> scenario_events(Scene scene, double t_start, const std::vector<
         s.numerics.rtol = rtol;
         rows.push_back(compare("seulex k<=10", rtol, full_run(s, &start), ref));
     }
+    if (seulex_only) return rows;
     for (double rtol : rtols) {
         s.numerics.rtol = rtol;
         rows.push_back(compare("seulex k<=10, differenced J", rtol, full_run(s, &start, true), ref));
@@ -731,6 +732,15 @@ int main(int argc, char** argv) {
             print_table("(b) steady state with events, 0.2-0.3 s, N = " + std::to_string(n) +
                             " (reference: gbs 6 lines, rtol 1e-11)", rows);
             plot("work_precision_b_N" + std::to_string(n) + ".png", "(b) steady state with events, 0.1 s, N = " + std::to_string(n), rows);
+        }
+    }
+    if (which.find('q') != std::string::npos) {
+        // The quick loop: seulex alone on (b), against the same reference.
+        for (int n : {40, 160}) {
+            if (which.find("40") != std::string::npos && n != 40) continue;
+            if (which.find("160") != std::string::npos && n != 160) continue;
+            const auto rows = scenario_events(events_scene(n), 0.2, {1e-5, 1e-6, 1e-7, 1e-8}, 1e-11, {}, {}, true);
+            print_table("(b) seulex alone, 0.2-0.3 s, N = " + std::to_string(n) + " (reference: gbs 6 lines, rtol 1e-11)", rows);
         }
     }
     if (which.find('r') != std::string::npos) {
