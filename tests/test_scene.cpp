@@ -341,6 +341,24 @@ TEST_F(SceneLoader, WrongTypeNamesTheExpectedType) {
     expect_error("time:\n  end_s:\n", "2:time.end_s: ", {"got an empty value"});
 }
 
+// Issue 24, deliverable 6: a key that only repeats its default does not block a switch of
+// integrator, and an explicit non-default value of another integrator's key is still an error.
+TEST_F(SceneLoader, AKeyThatRepeatsItsDefaultDoesNotBlockASwitchOfIntegrator) {
+    const std::string paper = "numerics: {integrator: richardson_euler, macro_step_s: auto, extrapolations: 2, step_safety: 0.8}\n";
+    const std::pair<const char*, IntegratorKind> kinds[] = {{"seulex", IntegratorKind::seulex},
+                                                            {"gbs", IntegratorKind::gbs},
+                                                            {"rodas", IntegratorKind::rodas},
+                                                            {"dop853", IntegratorKind::dop853},
+                                                            {"rkc", IntegratorKind::rkc}};
+    for (const auto& [to, kind] : kinds)
+        EXPECT_EQ(load(paper, {std::string("numerics.integrator=") + to}).numerics.integrator, kind) << to;
+    EXPECT_EQ(load("numerics: {integrator: seulex, rtol: 1.0e-6}\n", {"numerics.integrator=richardson_euler"})
+                  .numerics.integrator,
+              IntegratorKind::richardson_euler);
+    expect_error("numerics: {integrator: richardson_euler, extrapolations: 3}\n", "1:numerics.extrapolations: ",
+                 {"richardson_euler only", "integrator is gbs;"}, {"numerics.integrator=gbs"});
+}
+
 TEST_F(SceneLoader, NonPositiveMaterialAndLengthValues) {
     const std::vector<std::pair<std::string, std::string>> keys = {
         {"web", "density_kg_per_m3"},   {"web", "thickness_m"},        {"web", "width_m"},

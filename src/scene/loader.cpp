@@ -48,6 +48,8 @@ std::string integrator_key(IntegratorKind kind) {
 }
 constexpr std::pair<std::string_view, RampShape> kShapes[] = {
     {"step", RampShape::step}, {"linear", RampShape::linear}, {"exponential", RampShape::exponential}};
+constexpr std::pair<std::string_view, TakeUp> kTakeUps[] = {{"any_node", TakeUp::any_node},
+                                                           {"last_node", TakeUp::last_node}};
 constexpr std::pair<std::string_view, MovieFormat> kMovieFormats[] = {
     {"mp4", MovieFormat::mp4}, {"png", MovieFormat::png}, {"both", MovieFormat::both}};
 constexpr std::pair<std::string_view, RenderView> kViews[] = {{"side", RenderView::side}, {"3d", RenderView::perspective}};
@@ -534,6 +536,7 @@ void Loader::read_scene(const Field& root) {
         {"geometry", [&](const Field& f) { read_geometry(f); }},
         {"machine", [&](const Field& f) { read_machine(f); }},
         {"adhesion", [&](const Field& f) { read_adhesion(f); }},
+        {"boundary", [&](const Field& f) { read_map(f, {{"take_up", store(scene_.boundary.take_up, kTakeUps)}}); }},
         {"web", [&](const Field& f) { read_web(f); }},
         {"forces", [&](const Field& f) { read_forces(f); }},
         {"numerics", [&](const Field& f) { read_numerics(f); }},
@@ -860,23 +863,32 @@ void Loader::check_relations() {
 
     // Keys of one integrator given to another would be silently ignored (the default changed from
     // richardson_euler to gbs and then to seulex, so an older scene setting macro_step_s must say
-    // which it wants).
-    const bool fixed_step = scene_.numerics.integrator == IntegratorKind::richardson_euler;
-    for (const char* key : {"numerics.macro_step_s", "numerics.step_safety", "numerics.extrapolations"})
-        if (!fixed_step && given_.contains(key))
+    // which it wants). A key that only repeats its default says nothing, so it does not block a
+    // switch of integrator (`--set numerics.integrator=gbs` on a scene that spells out
+    // `macro_step_s: auto`).
+    const Numerics& num = scene_.numerics;
+    const Numerics defaults;
+    const bool fixed_step = num.integrator == IntegratorKind::richardson_euler;
+    const struct {
+        const char* key;
+        bool is_default;
+    } fixed_step_keys[] = {{"numerics.macro_step_s", num.macro_step_s == defaults.macro_step_s},
+                           {"numerics.step_safety", num.step_safety == defaults.step_safety},
+                           {"numerics.extrapolations", num.extrapolations == defaults.extrapolations}};
+    for (const auto& [key, is_default] : fixed_step_keys)
+        if (!fixed_step && given_.contains(key) && !is_default)
             fail(where_of(key), key,
                  std::string("applies to numerics.integrator: richardson_euler only, and this scene's integrator is ") +
-                     integrator_key(scene_.numerics.integrator) +
-                     (given_.contains("numerics.integrator") ? "" : " (the default)") +
+                     integrator_key(num.integrator) + (given_.contains("numerics.integrator") ? "" : " (the default)") +
                      "; valid: set numerics.integrator: richardson_euler, or drop the key");
-    if (fixed_step && given_.contains("numerics.rtol"))
+    if (fixed_step && given_.contains("numerics.rtol") && num.rtol != defaults.rtol)
         fail(where_of("numerics.rtol"), "numerics.rtol",
              "applies to the adaptive integrators (gbs, seulex, rkc, dop853, rodas) only, and this scene's integrator is "
              "richardson_euler; valid: drop the key, or choose an adaptive one");
-    if (!scene_.numerics.has_stages() && given_.contains("numerics.stages"))
+    if (!num.has_stages() && given_.contains("numerics.stages") && num.stages != defaults.stages)
         fail(where_of("numerics.stages"), "numerics.stages",
              std::string("applies to gbs and seulex only, and this scene's integrator is ") +
-                 integrator_key(scene_.numerics.integrator) + "; valid: drop the key, or choose gbs or seulex");
+                 integrator_key(num.integrator) + "; valid: drop the key, or choose gbs or seulex");
 
     const AirGust& gust = scene_.forces.air_gust;
     if (gust.shape != RampShape::step && gust.ramp_s <= 0.0)
