@@ -10,10 +10,6 @@ web:
   youngs_modulus_Pa: 3.0e7
   viscosity_m2_per_s: 30
 numerics:
-  # The paper's scheme (Sec 2.1). Every figure's acceptance numbers (README, "The paper's
-  # figures") were measured with it; the adaptive integrators are more accurate, and under gbs the 4 s
-  # drop of Fig 13 is slower to return (README, "Where the model ... differs").
-  integrator: richardson_euler
   nodes: 40
 time:
   end_s: 0.5

@@ -6,11 +6,6 @@ machine:
   speed_m_per_min: 1400
 web:
   youngs_modulus_Pa: 3.0e7
-numerics:
-  # The paper's scheme (Sec 2.1). Every figure's acceptance numbers (README, "The paper's
-  # figures") were measured with it; the adaptive integrators are more accurate, and under gbs the 4 s
-  # drop of Fig 13 is slower to return (README, "Where the model ... differs").
-  integrator: richardson_euler
 time:
   end_s: 0.32
   sample_interval_s: 1.0e-4

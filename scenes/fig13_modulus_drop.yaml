@@ -13,11 +13,6 @@ perturbations:
     start_s: 5.0
     duration_s: 3.0
     factor: 0.85
-numerics:
-  # The paper's scheme (Sec 2.1). Every figure's acceptance numbers (README, "The paper's
-  # figures") were measured with it; the adaptive integrators are more accurate, and under gbs the 4 s
-  # drop of Fig 13 is slower to return (README, "Where the model ... differs").
-  integrator: richardson_euler
 time:
   end_s: 45.0
   sample_interval_s: 1.0e-3

@@ -8,9 +8,6 @@ web:
   viscosity_m2_per_s: 30
 numerics:
   nodes: 40
-  integrator: richardson_euler
-  extrapolations: 2
-  macro_step_s: auto
 time:
   end_s: 1.0
   sample_interval_s: 1.0e-4

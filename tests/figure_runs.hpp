@@ -46,11 +46,14 @@ struct Outcome {
     Trace trace;
 };
 
-// Runs run `index` of scenes/<sweep>.sweep.yaml, with `extra` overrides after the sweep's own.
+// Runs run `index` of scenes/<sweep>.sweep.yaml under the paper's scheme (these checks show that
+// it reproduces the paper's numbers; the shipped scenes run the default integrator), with `extra`
+// overrides after the sweep's own.
 inline Outcome run_sweep_case(const std::string& sweep, int index, const std::vector<std::string>& extra = {}) {
     namespace fs = std::filesystem;
     const Sweep s = load_sweep((fs::path(OPENDRAW_SOURCE_DIR) / "scenes" / (sweep + ".sweep.yaml")).string());
     std::vector<std::string> sets = s.runs.at(index).sets;
+    sets.push_back("numerics.integrator=richardson_euler");
     sets.insert(sets.end(), extra.begin(), extra.end());
     const Scene scene = load_scene(s.scene_path, sets);
     Outcome out;
