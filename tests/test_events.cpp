@@ -104,6 +104,44 @@ TEST(Attach, NodeInsideRoll2BecomesTheEndNodeAndDownstreamNodesAreDropped) {  //
     EXPECT_EQ(static_cast<int>(s.bond_modulus.size()), node);
 }
 
+// P15 under boundary.take_up: last_node (issue 24): a free node inside roll 2 that is not the last
+// one stays free (no event, and its graze is not sought), and when the last free node comes within
+// r2 it attaches and exactly one node is dropped (the previously attached one).
+TEST(Attach, UnderLastNodeOnlyTheLastFreeNodeAttachesAndOneNodeIsDropped) {  // P15
+    Scene scene;
+    scene.boundary.take_up = TakeUp::last_node;
+    const Model m = make_model(scene);
+    WebState s = make_initial_state(m);
+    OpenDrawSystem sys(m, s);
+    const int n = s.nodes();
+    const PackedLayout lay = s.layout();
+    auto push_inside = [&](int node) {
+        const double dx = s.y[lay.x() + node - 1] - m.L, dy = s.y[lay.y() + node - 1];
+        const double d = std::hypot(dx, dy);
+        s.y[lay.x() + node - 1] = m.L + dx * 0.999 * m.r2 / d;
+        s.y[lay.y() + node - 1] = dy * 0.999 * m.r2 / d;
+        return std::atan2(dy, dx);
+    };
+    push_inside(n - 4);
+    Eigen::VectorXd f;
+    sys.derivative(0.0, s.y, f);
+    EXPECT_EQ(sys.probe().attach_node, -1);
+    EXPECT_FALSE(sys.event_pending());
+    EXPECT_LT(sys.event_margin(), 0.0);
+    EXPECT_FALSE(sys.apply_events(0.0));
+    EXPECT_EQ(s.nodes(), n);
+    const double psi = push_inside(n - 2);
+    sys.derivative(0.0, s.y, f);
+    ASSERT_EQ(sys.probe().attach_node, n - 2);
+    ASSERT_TRUE(sys.apply_events(0.0));
+    EXPECT_EQ(s.nodes(), n - 1);
+    EXPECT_NEAR(s.y[kPsiEnd], psi, 1e-12);
+    EXPECT_EQ(s.attachments, 1);
+    // The node pushed inside roll 2 earlier is still free (now next to the last free node).
+    sys.derivative(0.0, s.y, f);
+    EXPECT_EQ(sys.probe().attach_node, -1);
+}
+
 // A node that grazes roll 2 between two step ends, outside at both (P15 inside a step): its
 // path is the chord between two points 0.1 mm outside the roll, at angles 0.05 rad apart (the
 // chord's middle is 0.11 mm inside) or 0.02 rad apart (the whole chord stays outside).

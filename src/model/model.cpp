@@ -22,6 +22,7 @@ Model make_model(const Scene& s) {
     m.viscosity_m2_per_s = s.web.viscosity_m2_per_s;
     m.roll1_adhesion_N_per_m = s.adhesion.roll1_N_per_m;
     m.roll2_adhesion_N_per_m = s.adhesion.roll2_N_per_m;
+    m.take_up = s.boundary.take_up;
     m.break_strain = s.web.break_strain;
 
     m.speed_m_per_s = s.machine.speed_m_per_s;

@@ -19,6 +19,7 @@ struct Model {
     double thickness_m = 0, width_m = 0;
     double density_kg_per_m3 = 0, youngs_modulus_Pa = 0, viscosity_m2_per_s = 0;
     double roll1_adhesion_N_per_m = 0, roll2_adhesion_N_per_m = 0;
+    TakeUp take_up = TakeUp::any_node;  // P15
     double break_strain = 0;
 
     // Machine.

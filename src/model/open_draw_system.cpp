@@ -212,11 +212,12 @@ void OpenDrawSystem::probe_events(double t, const Eigen::VectorXd& y) {
         p.roll2_normal_force_N = 0.0;
         p.roll2_threshold_N = 1.0;
     }
-    // P15: the most upstream free node inside roll 2, and how close the nearest one is.
+    // P15: the most upstream free node inside roll 2, and how close the nearest one is; under
+    // last_node only the last free node counts.
     p.attach_node = -1;
     const double r2sq = m.r2 * m.r2;
     double nearest_sq = 1e300;
-    for (int i = 1; i + 1 < n; ++i) {
+    for (int i = m.take_up == TakeUp::last_node ? n - 2 : 1; i + 1 < n; ++i) {
         const double dx = x_[i] - m.L;
         const double d_sq = dx * dx + y_[i] * y_[i];
         nearest_sq = std::min(nearest_sq, d_sq);
@@ -273,7 +274,7 @@ double OpenDrawSystem::event_inside_step(double H, const Eigen::VectorXd& y0, co
     const PackedLayout lay{k};
     if (y0.size() != lay.dim() || y1.size() != lay.dim()) return -1.0;
     double earliest = -1.0;
-    for (int i = 0; i < k; ++i) {
+    for (int i = m.take_up == TakeUp::last_node ? k - 1 : 0; i < k; ++i) {
         // Node i's path relative to roll 2's centre: p(s) = h00 p0 + h01 p1 + h10 H v0 + h11 H v1.
         const double p0x = y0[lay.x() + i] - m.L, p0y = y0[lay.y() + i];
         const double p1x = y1[lay.x() + i] - m.L, p1y = y1[lay.y() + i];

@@ -58,6 +58,16 @@ struct Adhesion {
     double roll2_N_per_m = std::numeric_limits<double>::infinity();
 };
 
+// P15's two readings of the paper's take-up rule (Sec 2.7).
+enum class TakeUp {
+    any_node,   // the first free node within r2 of roll 2's centre attaches; every node downstream is dropped
+    last_node,  // only the last free node attaches; others that reach roll 2 feel P13's contact and stay free
+};
+
+struct BoundaryRules {
+    TakeUp take_up = TakeUp::any_node;
+};
+
 struct WebMaterial {
     double density_kg_per_m3 = 1176.0;
     double thickness_m = 100e-6;
@@ -158,6 +168,7 @@ struct Scene {
     Geometry geometry;
     Machine machine;
     Adhesion adhesion;
+    BoundaryRules boundary;
     WebMaterial web;
     Forces forces;
     Numerics numerics;
