@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/image_outputs.hpp"
+#include "app/sweep.hpp"
 #include "experiments/buckling.hpp"
 #include "observe/atomic_file.hpp"
 #include "observe/summary.hpp"
@@ -132,6 +133,12 @@ int run_command(const CliArgs& args) {
     }
     // Everything about the input is checked before any folder is created or touched.
     const Scene scene = load_scene(args.scene_path, args.sets);
+    // An ensemble's members run as the runs of a one-cell sweep (its pool, table and report).
+    if (scene.ensemble.is_ensemble()) {
+        CliArgs sweep_args = args;
+        sweep_args.render = !args.no_render && scene.outputs.any_image();
+        return run_sweep(ensemble_sweep(args.scene_path, args.sets), sweep_args);
+    }
     const fs::path dir = args.out_dir ? fs::path(*args.out_dir) : fs::path("renders") / scene.name;
     if (fs::exists(dir) && !fs::is_directory(dir)) {
         std::fprintf(stderr, "%s: --out: exists and is not a directory\n", dir.c_str());

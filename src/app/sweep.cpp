@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/ensemble_report.hpp"
 #include "app/run.hpp"
 #include "app/sweep_figures.hpp"
 #include "app/sweep_table.hpp"
@@ -41,8 +42,10 @@ void say(bool quiet, const std::string& line) {
 
 int finish(const Sweep& sweep, const fs::path& dir, bool quiet) {
     const fs::path table = dir / "table.csv";
-    for (const fs::path& written : draw_sweep_figures(sweep, dir, read_table(table)))
-        say(quiet, "plot: " + written.string());
+    const Table rows = read_table(table);
+    if (sweep.members > 1)
+        for (const fs::path& written : write_ensemble_report(sweep, dir, rows)) say(quiet, "ensemble: " + written.string());
+    for (const fs::path& written : draw_sweep_figures(sweep, dir, rows)) say(quiet, "plot: " + written.string());
     say(quiet, "table: " + table.string());
     return 0;
 }
@@ -51,7 +54,10 @@ int finish(const Sweep& sweep, const fs::path& dir, bool quiet) {
 
 int sweep_command(const CliArgs& args) {
     // Every run's scene is loaded and checked before anything is created.
-    Sweep sweep = load_sweep(args.scene_path, args.sets);
+    return run_sweep(load_sweep(args.scene_path, args.sets), args);
+}
+
+int run_sweep(Sweep sweep, const CliArgs& args) {
     if (args.jobs) sweep.jobs = *args.jobs;
     const fs::path dir = args.out_dir ? fs::path(*args.out_dir) : fs::path("renders") / sweep.name;
     if (fs::exists(dir) && !fs::is_directory(dir)) {

@@ -99,7 +99,25 @@ std::string context(const Sweep& sweep, const Scene& scene, std::size_t runs_dra
     if (!swept(sweep, "numerics.nodes")) out += ", N = " + std::to_string(scene.numerics.nodes);
     if (!swept(sweep, "machine.speed_m_per_min")) out += ", v_{2} = " + fmt("%g", scene.machine.speed_m_per_s * 60) + " m/min";
     if (!swept(sweep, "machine.draw")) out += ", draw " + fmt("%g", scene.machine.draw * 100) + " %";
-    return out + ". Sweep " + sweep.source_file + ".";
+    out += ". ";
+    const Ensemble& e = scene.ensemble;
+    if (sweep.members > 1) {
+        out += "Ensemble of " + std::to_string(sweep.members) + " members per case (seed " + std::to_string(e.seed) + ")";
+        if (e.formation.active()) {
+            std::string q;
+            for (const auto& [on, name] : {std::pair{e.formation.grammage, "grammage"}, std::pair{e.formation.youngs_modulus, "E"},
+                                           std::pair{e.formation.roll1_adhesion, "roll-1 adhesion"}})
+                if (on) q += (q.empty() ? "" : ", ") + std::string(name);
+            out += ": formation noise of " + q + ", CV " + fmt("%g", e.formation.cv * 100) + " %, correlation length " +
+                   fmt("%g", e.formation.correlation_length_m) + " m";
+        }
+        if (e.initial_jitter > 0)
+            out += std::string(e.formation.active() ? "; " : ": ") + "initial positions jittered by " +
+                   fmt("%g", e.initial_jitter) + " (a sensitivity probe, not physical)";
+        out += ". ";
+    }
+    if (scene.verdict.startup_s > 0) out += "The break test starts at t = " + fmt("%g", scene.verdict.startup_s) + " s (start-up excluded). ";
+    return out + (sweep.source_file.ends_with(".sweep.yaml") ? "Sweep " : "Scene ") + sweep.source_file + ".";
 }
 
 std::string caption(const SweepPlot& p, const Sweep& sweep, const Scene& scene, std::size_t runs_drawn) {
@@ -168,6 +186,36 @@ std::vector<plot::HLine> strain_lines(const std::string& y, const Scene& scene) 
     return {{scene.machine.draw * 100, "draw"}, {scene.web.break_strain * 100, "break strain"}};
 }
 
+// An ensemble's overlay: per cell the members' median, over their 10-90 % band (bands.csv).
+void ensemble_series(const SweepPlot& p, const Sweep& sweep, const fs::path& dir, const Axis& a, plot::Panel& panel) {
+    const Table bands = read_table(dir / "bands.csv");
+    const std::string& y = p.y.front();
+    const std::string base = y == "phi1_deg" ? "phi1_deg" : "eps_T";
+    const std::vector<double> cell = column(bands, "cell"), t = column(bands, "t_s");
+    const std::vector<double> lo = column(bands, base + "_p10", a.scale), mid = column(bands, base + "_p50", a.scale),
+                              hi = column(bands, base + "_p90", a.scale);
+    for (int c = 0; c < sweep.cells; ++c) {
+        std::vector<double> tc, lc, mc, hc;
+        for (std::size_t i = 0; i < t.size(); ++i)
+            if (static_cast<int>(cell[i]) == c && t[i] >= p.t_min_s && (p.t_max_s < 0 || t[i] <= p.t_max_s))
+                tc.push_back(t[i]), lc.push_back(lo[i]), mc.push_back(mid[i]), hc.push_back(hi[i]);
+        if (p.smooth_s > 0) lc = running_mean(tc, lc, p.smooth_s), mc = running_mean(tc, mc, p.smooth_s), hc = running_mean(tc, hc, p.smooth_s);
+        const std::string label =
+            std::find_if(sweep.runs.begin(), sweep.runs.end(), [&](const SweepRun& r) { return r.cell == c; })->label;
+        plot::Series band;
+        band.x = tc, band.y = lc, band.fill_to = hc;
+        band.colour = c;
+        band.line_width_pt = 0;
+        plot::Series median;
+        median.label = label;
+        median.x = tc, median.y = mc;
+        median.colour = c;
+        median.line_width_pt = 1.2;
+        panel.series.push_back(std::move(band));
+        panel.series.push_back(std::move(median));
+    }
+}
+
 plot::Figure overlay(const SweepPlot& p, const Sweep& sweep, const fs::path& dir, const Scene& scene) {
     const Axis a = axis_of(p.y.front());
     plot::Panel panel;
@@ -176,7 +224,10 @@ plot::Figure overlay(const SweepPlot& p, const Sweep& sweep, const fs::path& dir
     panel.ylabel = a.label;
     panel.hlines = strain_lines(p.y.front(), scene);
     panel.legend = plot::Panel::LegendPos::top_left;
+    const bool ensemble = sweep.members > 1 && (p.y.front() == "eps_T" || p.y.front() == "phi1_deg");
+    if (ensemble) ensemble_series(p, sweep, dir, a, panel);
     for (const SweepRun& run : sweep.runs) {
+        if (ensemble) break;
         const Table ts = read_table(sweep_run_dir(sweep, dir, run.index) / "timeseries.csv");
         plot::Series s;
         s.label = run.label;
@@ -192,7 +243,11 @@ plot::Figure overlay(const SweepPlot& p, const Sweep& sweep, const fs::path& dir
     panel.legend = emptiest_corner(panel);
     plot::Figure fig;
     fig.panels = {panel};
-    fig.caption = caption(p, sweep, scene, sweep.runs.size());
+    fig.caption = caption(p, sweep, scene, ensemble ? sweep.cells : sweep.runs.size());
+    if (ensemble)
+        fig.caption = "Each curve is the median of " + std::to_string(sweep.members) +
+                      " ensemble members, over their 10-90 % band (bands.csv; the members' runs are in runs/). " +
+                      fig.caption;
     if (p.smooth_s > 0)
         fig.caption = "Curves are centred running means over " + fmt("%g", p.smooth_s * 1e3) +
                       " ms; the raw samples are in each run's timeseries.csv (largest values: eps_T_max in table.csv). " +

@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "model/formation_noise.hpp"
 #include "observe/atomic_file.hpp"
 #include "scene/sweep_loader.hpp"
 
@@ -75,15 +76,21 @@ std::string read_text(const fs::path& path) {
 std::string sweep_table_header(const Sweep& sweep) {
     std::vector<std::string> cells = {"run", "label"};
     cells.insert(cells.end(), sweep.keys.begin(), sweep.keys.end());
+    if (sweep.members > 1) cells.insert(cells.end(), {"cell", "member", "member_seed"});
     cells.push_back("status");
+    cells.push_back("verdict");
     for (std::string_view c : kSweepValueColumns) cells.emplace_back(c);
     return join_row(cells);
 }
 
-std::string sweep_table_row(const Sweep&, const SweepRun& run, const RunResult& r, const RunStats& stats) {
+std::string sweep_table_row(const Sweep& sweep, const SweepRun& run, const RunResult& r, const RunStats& stats) {
     std::vector<std::string> cells = {std::to_string(run.index), run.label};
     cells.insert(cells.end(), run.values.begin(), run.values.end());
+    if (sweep.members > 1)
+        cells.insert(cells.end(), {std::to_string(run.cell), std::to_string(run.member),
+                                   std::to_string(member_seed(sweep.ensemble_seed, run.member))});
     cells.push_back(r.status);
+    cells.push_back(r.verdict);
     const Snapshot& f = r.final_state;
     // Empty cells stand for "none" (no break); no NaN or inf is ever written.
     const auto opt = [](double v, bool have) { return have ? format_number(v) : std::string(); };

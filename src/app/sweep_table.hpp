@@ -14,7 +14,8 @@
 
 namespace opendraw {
 
-// run,label,<swept keys...>,status,<kSweepValueColumns...>
+// run,label,<swept keys...>,[cell,member,member_seed,]status,verdict,<kSweepValueColumns...> (the
+// ensemble columns when the sweep's cells are ensembles)
 std::string sweep_table_header(const Sweep& sweep);
 // One line with its newline.
 std::string sweep_table_row(const Sweep& sweep, const SweepRun& run, const RunResult& result, const RunStats& stats);

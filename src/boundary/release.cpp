@@ -26,9 +26,11 @@ void release_from_roll1(const Model& m, WebState& s, double t) {
     s.y = free.pack(phi0 + m.roll1_chord_rad, s.y[kPsiEnd]);
 
     const EnteringMaterial mat = entering_material(m, t);
-    s.node_density.insert(s.node_density.begin(), mat.density);
-    s.node_adhesion.insert(s.node_adhesion.begin(), mat.adhesion);
-    s.bond_modulus.insert(s.bond_modulus.begin(), mat.modulus);
+    // P20: factors of exactly 1 without noise, so the noiseless run is unchanged to the bit.
+    const MaterialFactors noise = next_material(m.formation, m.a0, s.formation);
+    s.node_density.insert(s.node_density.begin(), mat.density * noise.grammage);
+    s.node_adhesion.insert(s.node_adhesion.begin(), mat.adhesion * noise.adhesion);
+    s.bond_modulus.insert(s.bond_modulus.begin(), mat.modulus * noise.modulus);
     s.bond_viscosity.insert(s.bond_viscosity.begin(), mat.viscosity);
 
     s.releases += 1;

@@ -31,6 +31,24 @@ WebState make_initial_state(const Model& m) {
     s.bond_modulus.assign(n - 1, mat.modulus);
     s.bond_viscosity.assign(n - 1, mat.viscosity);
     s.phi1_rad = a;  // P5: phi1(0) = alpha
+    if (m.formation.active()) {
+        // The initial web's nodes entered oldest first: node n-1, then towards node 0; bond j
+        // carries the material of its upstream node j (as a release creates it).
+        s.formation.rng = Random(m.member_seed ^ 0x6A09E667F3BCC909ull);
+        for (int i = n - 1; i >= 0; --i) {
+            const MaterialFactors f = next_material(m.formation, m.a0, s.formation);
+            s.node_density[i] *= f.grammage;
+            s.node_adhesion[i] *= f.adhesion;
+            if (i < n - 1) s.bond_modulus[i] *= f.modulus;
+        }
+    }
+    if (m.initial_jitter > 0.0) {
+        // P21's sensitivity probe: each free node's position moved by a relative jitter * xi.
+        Random rng(m.member_seed ^ 0xBB67AE8584CAA73Bull);
+        const PackedLayout lay = s.layout();
+        for (int i = 0; i < lay.free_nodes; ++i)
+            for (const int c : {lay.x(), lay.y()}) s.y[c + i] *= 1.0 + m.initial_jitter * rng.normal();
+    }
     return s;
 }
 

@@ -1,6 +1,9 @@
 #include "model/model.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "model/formation_noise.hpp"
 
 namespace opendraw {
 
@@ -23,6 +26,9 @@ Model make_model(const Scene& s) {
     m.roll1_adhesion_N_per_m = s.adhesion.roll1_N_per_m;
     m.roll2_adhesion_N_per_m = s.adhesion.roll2_N_per_m;
     m.take_up = s.boundary.take_up;
+    m.formation = s.ensemble.formation;
+    m.initial_jitter = s.ensemble.initial_jitter;
+    m.member_seed = opendraw::member_seed(s.ensemble.seed, std::max(0, s.ensemble.member));
     m.break_strain = s.web.break_strain;
 
     m.speed_m_per_s = s.machine.speed_m_per_s;

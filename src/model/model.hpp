@@ -2,6 +2,8 @@
 // Nothing here changes while the web evolves; the evolving state is WebState.
 #pragma once
 
+#include <cstdint>
+
 #include "model/perturbations.hpp"
 #include "scene/scene.hpp"
 
@@ -35,6 +37,12 @@ struct Model {
     bool gust_on = false;
 
     PerturbationSet perturbations{{}};
+
+    // An ensemble member's seeded perturbations (P20, P21): formation noise of the entering web
+    // and a relative jitter of the initial positions, both from the member's seed.
+    FormationNoise formation;
+    double initial_jitter = 0.0;
+    std::uint64_t member_seed = 0;
 
     // Roll speeds at time t (P2), with draw and speed perturbations applied.
     double v2_at(double t) const {

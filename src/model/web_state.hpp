@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "model/formation_noise.hpp"
+
 namespace opendraw {
 
 // Packed ODE state for n nodes (k = n - 2 free ones, P4):
@@ -35,6 +37,7 @@ struct WebState {
     double phi1_rad = 0.0;              // polar angle of node 0 at the last release (P5)
     double roll1_angle_rad = 0.0;       // rotation of the roll surfaces since t = 0 (for pictures)
     double roll2_angle_rad = 0.0;
+    FormationState formation;           // the entering web's noise (P20), when the model has any
 
     int nodes() const { return static_cast<int>(node_density.size()); }
     PackedLayout layout() const { return PackedLayout{nodes() - 2}; }

@@ -1,8 +1,11 @@
 #include "observe/summary.hpp"
 
+#include <algorithm>
+
 #include <utility>
 #include <vector>
 
+#include "model/formation_noise.hpp"
 #include "observe/atomic_file.hpp"
 
 namespace opendraw {
@@ -57,6 +60,7 @@ std::string open_draw_summary_json(const Scene& scene, const RunResult& r) {
     j.text("scene", scene.name);
     j.text("experiment", "open_draw");
     j.text("status", r.status);
+    j.text("verdict", r.verdict);
     j.number("t_end_s", r.t_end_s);
     j.number("eps_T_final", f.eps_T);
     j.number("eps_max", f.eps_max);
@@ -69,6 +73,22 @@ std::string open_draw_summary_json(const Scene& scene, const RunResult& r) {
     if (r.break_time_s >= 0) j.number("break_time_s", r.break_time_s);
     else j.null("break_time_s");
     j.number("break_strain", scene.web.break_strain);
+    if (r.runaway_time_s >= 0) j.number("runaway_time_s", r.runaway_time_s);
+    else j.null("runaway_time_s");
+    if (r.stopped_at_verdict) j.boolean("stopped_at_verdict", true);
+    if (scene.verdict.startup_s > 0) j.number("break_test_from_s", scene.verdict.startup_s);
+    j.text("take_up", scene.boundary.take_up == TakeUp::last_node ? "last_node" : "any_node");
+    const Ensemble& e = scene.ensemble;
+    if (e.members > 1 || e.member >= 0 || e.formation.active() || e.initial_jitter > 0) {
+        j.integer("member", std::max(0, e.member));
+        j.text("member_seed", std::to_string(member_seed(e.seed, std::max(0, e.member))));
+        if (e.initial_jitter > 0) j.text("initial_jitter", format_number(e.initial_jitter) + " (sensitivity probe, P21: not physical)");
+        if (e.formation.active()) {
+            j.number("formation_cv", e.formation.cv);
+            j.number("formation_correlation_length_m", e.formation.correlation_length_m);
+            j.integer("formation_clipped", r.formation_clipped);
+        }
+    }
     j.text("integrator", integrator_name(scene.numerics.integrator));
     if (scene.numerics.integrator == IntegratorKind::richardson_euler) {
         j.integer("extrapolations", scene.numerics.extrapolations);

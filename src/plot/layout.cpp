@@ -53,10 +53,14 @@ Axis make_axis(const std::optional<std::pair<double, double>>& range, const Exte
 }
 
 void validate(const Panel& p) {
-    for (const Series& s : p.series)
+    for (const Series& s : p.series) {
         if (s.x.size() != s.y.size())
             throw std::invalid_argument("plot: series \"" + s.label + "\": x has " + std::to_string(s.x.size()) +
                                         " values, y has " + std::to_string(s.y.size()));
+        if (!s.fill_to.empty() && s.fill_to.size() != s.y.size())
+            throw std::invalid_argument("plot: series \"" + s.label + "\": fill_to has " +
+                                        std::to_string(s.fill_to.size()) + " values, y has " + std::to_string(s.y.size()));
+    }
 }
 
 void validate_centres(const std::vector<double>& c, bool log, const char* name) {
@@ -93,9 +97,12 @@ Extent x_extent(const Panel& p) {
 
 Extent y_extent(const Panel& p) {
     Extent e;
-    for (const Series& s : p.series)
+    for (const Series& s : p.series) {
         for (const auto& path : series_paths(s, p.log_x, p.log_y))
             for (const Point& q : path) e.add(q.y);
+        for (double v : s.fill_to)
+            if (std::isfinite(v) && (!p.log_y || v > 0)) e.add(v);
+    }
     for (const HLine& h : p.hlines)
         if (std::isfinite(h.y) && (!p.log_y || h.y > 0)) e.add(h.y);
     return e;

@@ -38,6 +38,9 @@ struct Series {
     double line_width_pt = 1.5;
     double marker_size_pt = 5;    // full width of the marker
     bool hollow_markers = false;  // the paper draws continuum values as open squares
+    // Same size as y when set: the area between y and fill_to is filled in the series' colour at
+    // a quarter of its opacity (an ensemble's 10-90 % band), under any line.
+    std::vector<double> fill_to{};
 };
 
 struct HLine {  // dashed grey reference line (e.g. 4 % break strain) with a small label at its right end

@@ -106,6 +106,24 @@ void draw_series(cairo_t* cr, const Series& s, Rgb colour, const PlotLayout& l) 
     cairo_save(cr);
     cairo_rectangle(cr, l.frame.left, l.frame.top, l.frame.width, l.frame.height);
     cairo_clip(cr);
+    if (!s.fill_to.empty()) {
+        // The band: along y forwards, back along fill_to, over the points where both are drawable.
+        cairo_new_path(cr);
+        bool open = false;
+        std::vector<std::size_t> kept;
+        for (std::size_t i = 0; i < s.x.size(); ++i)
+            if (plottable(s.x[i], l.x.log) && plottable(s.y[i], l.y.log) && plottable(s.fill_to[i], l.y.log)) kept.push_back(i);
+        for (std::size_t i : kept) {
+            if (!open) cairo_move_to(cr, l.x.to_pt(s.x[i]), l.y.to_pt(s.y[i])), open = true;
+            else cairo_line_to(cr, l.x.to_pt(s.x[i]), l.y.to_pt(s.y[i]));
+        }
+        for (auto it = kept.rbegin(); it != kept.rend(); ++it) cairo_line_to(cr, l.x.to_pt(s.x[*it]), l.y.to_pt(s.fill_to[*it]));
+        if (open) {
+            cairo_close_path(cr);
+            cairo_set_source_rgba(cr, colour.r, colour.g, colour.b, 0.25);
+            cairo_fill(cr);
+        }
+    }
     style::set_colour(cr, colour);
     if (has_line(s.style)) {
         set_line_style(cr, s);

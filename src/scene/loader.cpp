@@ -50,6 +50,12 @@ constexpr std::pair<std::string_view, RampShape> kShapes[] = {
     {"step", RampShape::step}, {"linear", RampShape::linear}, {"exponential", RampShape::exponential}};
 constexpr std::pair<std::string_view, TakeUp> kTakeUps[] = {{"any_node", TakeUp::any_node},
                                                            {"last_node", TakeUp::last_node}};
+enum class NoisyQuantity { grammage, youngs_modulus, roll1_adhesion };
+constexpr std::pair<std::string_view, NoisyQuantity> kNoisyQuantities[] = {
+    {"grammage", NoisyQuantity::grammage},
+    {"youngs_modulus", NoisyQuantity::youngs_modulus},
+    {"roll1_adhesion", NoisyQuantity::roll1_adhesion}};
+constexpr int kMaxMembers = 100000;
 constexpr std::pair<std::string_view, MovieFormat> kMovieFormats[] = {
     {"mp4", MovieFormat::mp4}, {"png", MovieFormat::png}, {"both", MovieFormat::both}};
 constexpr std::pair<std::string_view, RenderView> kViews[] = {{"side", RenderView::side}, {"3d", RenderView::perspective}};
@@ -297,6 +303,8 @@ private:
     void read_air_gust(const Field& section);
     void read_numerics(const Field& section);
     void read_time(const Field& section);
+    void read_ensemble(const Field& section);
+    void read_verdict(const Field& section);
     void read_outputs(const Field& section);
     void read_movie(const Field& section);
     void read_render(const Field& section);
@@ -544,6 +552,8 @@ void Loader::read_scene(const Field& root) {
         {"outputs", [&](const Field& f) { read_outputs(f); }},
         {"render", [&](const Field& f) { read_render(f); }},
         {"buckling", [&](const Field& f) { read_buckling(f); }},
+        {"ensemble", [&](const Field& f) { read_ensemble(f); }},
+        {"verdict", [&](const Field& f) { read_verdict(f); }},
         {"perturbations",
          [&](const Field& f) {
              read_list(f, "a sequence of perturbations",
@@ -653,6 +663,53 @@ void Loader::read_time(const Field& section) {
         {"end_s", store(t.end_s, above(0, "s"))},
         {"sample_interval_s", store(t.sample_interval_s, above(0, "s"))},
         {"stop_at_break", store(t.stop_at_break)},
+    });
+}
+
+void Loader::read_ensemble(const Field& section) {
+    Ensemble& e = scene_.ensemble;
+    read_map(section, {
+        {"members", store(e.members, 1, kMaxMembers)},
+        {"seed",
+         [&](const Field& f) {
+             const std::optional<long long> v = to_integer(f.node);
+             if (!v)
+                 fail(f.where, f.key, "must be an integer (got " + describe(f.node) + "); valid: integers, e.g. 1");
+             e.seed = *v;
+         }},
+        {"initial_jitter", store(e.initial_jitter, {.lo = 0, .lo_closed = true, .hi = 1e-3, .hi_closed = true, .unit = ""})},
+        {"member", store(e.member, 0, kMaxMembers - 1)},
+        {"stop_at_verdict", store(e.stop_at_verdict)},
+        {"formation",
+         [&](const Field& f) {
+             FormationNoise& n = e.formation;
+             read_map(f, {
+                 {"cv", store(n.cv, {.lo = 0, .lo_closed = true, .hi = 0.5, .hi_closed = true, .unit = ""})},
+                 {"correlation_length_m", store(n.correlation_length_m, above(0, "m"))},
+                 {"quantities",
+                  [&](const Field& list) {
+                      n.grammage = n.youngs_modulus = n.roll1_adhesion = false;
+                      read_list(list, "a list of quantities", "a list of grammage, youngs_modulus, roll1_adhesion",
+                                [&](const Field& item) {
+                                    switch (choice(item, kNoisyQuantities)) {
+                                        case NoisyQuantity::grammage: n.grammage = true; break;
+                                        case NoisyQuantity::youngs_modulus: n.youngs_modulus = true; break;
+                                        case NoisyQuantity::roll1_adhesion: n.roll1_adhesion = true; break;
+                                    }
+                                });
+                  }},
+             });
+         }},
+    });
+}
+
+void Loader::read_verdict(const Field& section) {
+    VerdictRules& v = scene_.verdict;
+    read_map(section, {
+        {"startup_s", store(v.startup_s, at_least(0, "s"))},
+        {"runaway_phi1_deg", store(v.runaway_phi1_deg, {.lo = -180, .hi = 90, .unit = "deg"})},
+        {"runaway_web_length_m", store(v.runaway_web_length_m, above(0, "m"))},
+        {"settle_window_s", store(v.settle_window_s, above(0, "s"))},
     });
 }
 
@@ -889,6 +946,20 @@ void Loader::check_relations() {
         fail(where_of("numerics.stages"), "numerics.stages",
              std::string("applies to gbs and seulex only, and this scene's integrator is ") +
                  integrator_key(num.integrator) + "; valid: drop the key, or choose gbs or seulex");
+
+    const Ensemble& ens = scene_.ensemble;
+    const bool any_ensemble_key = std::any_of(given_.begin(), given_.end(),
+                                              [](const auto& g) { return g.first.starts_with("ensemble."); });
+    if (scene_.experiment == Experiment::buckling && any_ensemble_key) {
+        const std::string key = given_.contains("ensemble.members") ? "ensemble.members" : "ensemble";
+        fail(where_of(key), key,
+             "applies to open-draw runs only, and this scene's experiment is buckling (a static solve with nothing to "
+             "perturb); valid: drop the ensemble section, or experiment: open_draw");
+    }
+    if (ens.member >= ens.members)
+        fail(where_of("ensemble.member"), "ensemble.member",
+             "is member " + std::to_string(ens.member) + " of an ensemble of " + std::to_string(ens.members) +
+                 "; valid: integers in [0, " + std::to_string(ens.members - 1) + "]");
 
     const AirGust& gust = scene_.forces.air_gust;
     if (gust.shape != RampShape::step && gust.ramp_s <= 0.0)

@@ -153,6 +153,37 @@ struct RenderOptions {
     int msaa_samples = 4;
 };
 
+// Formation noise of the entering web (P20): each chosen quantity q(s) = q0 (1 + cv z(s)), z an
+// Ornstein-Uhlenbeck process in the material coordinate s with unit variance and correlation
+// exp(-|ds| / correlation_length_m), 1 + cv z clipped to [0.5, 1.5].
+struct FormationNoise {
+    double cv = 0.0;                     // 0: no noise (the noiseless run, bit for bit)
+    double correlation_length_m = 0.05;  // machine direction
+    bool grammage = true, youngs_modulus = true, roll1_adhesion = true;
+    bool active() const { return cv > 0.0 && (grammage || youngs_modulus || roll1_adhesion); }
+};
+
+// An ensemble (P20, P21): `members` runs that differ only by seeded perturbations.
+struct Ensemble {
+    int members = 1;
+    long long seed = 0;
+    double initial_jitter = 0.0;  // P21: relative size of a sub-physical perturbation of the initial positions
+    FormationNoise formation;
+    int member = -1;  // one member run alone (0 .. members - 1), as an ensemble run runs each; -1: the whole ensemble
+    bool stop_at_verdict = false;  // a member stops once its verdict (P22) is settled
+    bool is_ensemble() const { return members > 1 && member < 0; }
+};
+
+// How a run's verdict (P22) is reached: steady, runaway or break.
+struct VerdictRules {
+    // The break test ignores the start-up from the straight web of P3 (not a state any machine
+    // passes through): eps_max above the break strain before this time is not a break.
+    double startup_s = 0.0;
+    double runaway_phi1_deg = -60.0;     // phi1 below this: runaway
+    double runaway_web_length_m = 0.6;   // a free web longer than this: runaway
+    double settle_window_s = 2.0;        // stop_at_verdict: steady once the last window is settled after the inputs
+};
+
 struct Buckling {
     double compression = 0.25;
     int nodes = 41;
@@ -177,6 +208,8 @@ struct Scene {
     RenderOptions render;
     Buckling buckling;
     std::vector<Perturbation> perturbations;
+    Ensemble ensemble;
+    VerdictRules verdict;
 };
 
 }  // namespace opendraw

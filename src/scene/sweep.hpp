@@ -9,6 +9,8 @@ namespace opendraw {
 
 struct SweepRun {
     int index = 0;                  // position in the sweep, 0-based; names the run folder
+    int cell = 0;                   // the sweep's case (the list item or grid point) it runs
+    int member = -1;                // its ensemble member (ensemble.member), -1 without an ensemble
     std::string label;              // legend text
     std::vector<std::string> sets;  // "dotted.key=value", the sweep's common ones first
     std::vector<std::string> values;  // the swept keys' values, in Sweep::keys order
@@ -41,7 +43,10 @@ struct Sweep {
     std::string source_file;   // for messages
     std::string scene_path;    // resolved against the sweep file's folder
     std::vector<std::string> keys;  // the swept keys (grid axes, or the keys the list items set)
-    std::vector<SweepRun> runs;
+    std::vector<SweepRun> runs;     // cell by cell, each cell's members in order
+    int cells = 0;                  // the sweep's cases
+    int members = 1;                // runs per cell: the scene's ensemble.members (1: no ensemble)
+    long long ensemble_seed = 0;    // the scene's ensemble.seed (members' seeds derive from it)
     std::vector<SweepPlot> plots;
     int jobs = 0;              // parallel runs; 0 = the number of cores
 };

@@ -259,17 +259,43 @@ public:
                 const auto it = std::find_if(run_sets[i].begin(), run_sets[i].end(), [&](const auto& kv) { return kv.first == k; });
                 r.values.push_back(it == run_sets[i].end() ? "" : it->second);
             }
-            Experiment experiment = Experiment::open_draw;
+            Scene scene;
+            const std::string where = have_grid ? "grid" : "runs." + std::to_string(i);
             try {
-                experiment = load_scene(s.scene_path, r.sets).experiment;
+                scene = load_scene(s.scene_path, r.sets);
             } catch (const SceneError& e) {
-                const std::string where = have_grid ? "grid" : "runs." + std::to_string(i);
                 fail(run_nodes[i], where, "run " + std::to_string(i) + " (" + r.label + ") does not load: " + e.what());
             }
-            if (experiment != Experiment::open_draw)
+            if (scene.experiment != Experiment::open_draw)
                 fail(scene_node, "scene", "is not an open-draw scene; valid: sweeps run experiment open_draw");
-            s.runs.push_back(std::move(r));
+            // An ensemble runs each case ensemble.members times, member by member.
+            const Ensemble& e = scene.ensemble;
+            if (e.member >= 0)
+                fail(run_nodes[i], where, "sets ensemble.member (one member alone); valid: the sweep runs every member itself");
+            const int members = e.members;
+            if (i == 0) s.members = members, s.ensemble_seed = e.seed;
+            else if (members != s.members || e.seed != s.ensemble_seed)
+                fail(run_nodes[i], where,
+                     "run " + std::to_string(i) + " (" + r.label + ") has ensemble.members " + std::to_string(members) +
+                         " and seed " + std::to_string(e.seed) + ", run 0 " + std::to_string(s.members) + " and " +
+                         std::to_string(s.ensemble_seed) + "; valid: one ensemble size and seed for the whole sweep");
+            r.cell = static_cast<int>(i);
+            if (members == 1) {
+                r.index = static_cast<int>(s.runs.size());
+                s.runs.push_back(std::move(r));
+                continue;
+            }
+            if (s.runs.size() + members > static_cast<std::size_t>(kMaxRuns))
+                fail(root, "ensemble.members", "too many runs with the ensembles; valid: at most " + std::to_string(kMaxRuns));
+            for (int m = 0; m < members; ++m) {
+                SweepRun member = r;
+                member.index = static_cast<int>(s.runs.size());
+                member.member = m;
+                member.sets.push_back("ensemble.member=" + std::to_string(m));
+                s.runs.push_back(std::move(member));
+            }
         }
+        s.cells = static_cast<int>(run_sets.size());
 
         keys_ = s.keys;
         if (have_plots) {
@@ -294,6 +320,35 @@ private:
 
 Sweep load_sweep(const std::string& path, const std::vector<std::string>& extra_sets) {
     return SweepReader(path).read(extra_sets);
+}
+
+Sweep ensemble_sweep(const std::string& scene_path, const std::vector<std::string>& sets) {
+    const Scene scene = load_scene(scene_path, sets);
+    Sweep s;
+    s.name = scene.name;
+    s.source_file = scene_path;
+    s.scene_path = scene_path;
+    s.cells = 1;
+    s.members = scene.ensemble.members;
+    s.ensemble_seed = scene.ensemble.seed;
+    for (int m = 0; m < s.members; ++m) {
+        SweepRun r;
+        r.index = m;
+        r.member = m;
+        r.label = scene.name;
+        r.sets = sets;
+        r.sets.push_back("ensemble.member=" + std::to_string(m));
+        s.runs.push_back(std::move(r));
+    }
+    for (const char* y : {"eps_T", "phi1_deg"}) {
+        SweepPlot p;
+        p.kind = SweepPlotKind::overlay;
+        p.name = std::string("ensemble_") + y;
+        p.y = {y};
+        s.plots.push_back(std::move(p));
+    }
+    s.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    return s;
 }
 
 }  // namespace opendraw

@@ -28,4 +28,8 @@ inline constexpr std::array<std::string_view, 6> kOverlayColumns = {"eps_T",    
 // apply to every run, after the sweep's own.
 Sweep load_sweep(const std::string& path, const std::vector<std::string>& extra_sets = {});
 
+// `opendraw run` of a scene whose ensemble has several members: one cell, a run per member, and
+// overlays of eps_T and phi1 (the members' median and band). The scene must load.
+Sweep ensemble_sweep(const std::string& scene_path, const std::vector<std::string>& sets);
+
 }  // namespace opendraw

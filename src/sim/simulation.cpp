@@ -149,6 +149,11 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
     ++rhs_outside;
 
     std::vector<double> hist_t, hist_eps, hist_phi;
+    const VerdictRules& rules = scene.verdict;
+    // ensemble.stop_at_verdict: a steady verdict is sought only over windows after the inputs'
+    // last change (a run is not steady before its perturbation has come and gone).
+    const double settle_from = (breakpoints.empty() ? 0.0 : breakpoints.back()) + rules.settle_window_s;
+    bool settled = false, steady_at_stop = false;
     Snapshot snap;
     ProgressLine progress(opts.progress, end_s);
     bool broke = false, diverged = false, interrupted = false;
@@ -195,7 +200,8 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
             diverged = true;
             break;
         }
-        if (!broke && probe.eps_max > model.break_strain) {
+        // The break test leaves out the start-up from the straight web (verdict.startup_s).
+        if (!broke && t >= scene.verdict.startup_s && probe.eps_max > model.break_strain) {
             broke = true;
             result.break_time_s = t;
         }
@@ -208,6 +214,18 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
             hist_eps.push_back(snap.eps_T);
             hist_phi.push_back(snap.phi1_deg);
             ++next_sample;
+            if (result.runaway_time_s < 0 &&
+                (snap.phi1_deg < rules.runaway_phi1_deg || snap.web_length_m > rules.runaway_web_length_m))
+                result.runaway_time_s = t;
+            if (scene.ensemble.stop_at_verdict && !settled && (result.runaway_time_s >= 0 || broke)) settled = true;
+            if (scene.ensemble.stop_at_verdict && !settled && t >= settle_from && hist_t.size() % 100 == 0) {
+                // Steady once the last settle window, all of it after the inputs' last change, is.
+                const auto first = std::lower_bound(hist_t.begin(), hist_t.end(), t - rules.settle_window_s);
+                const std::size_t i0 = static_cast<std::size_t>(first - hist_t.begin());
+                const std::vector<double> wt(hist_t.begin() + i0, hist_t.end()), we(hist_eps.begin() + i0, hist_eps.end()),
+                    wp(hist_phi.begin() + i0, hist_phi.end());
+                if (classify_run(wt, we, wp, model.draw_at(t)) == "steady") settled = steady_at_stop = true;
+            }
         }
         while (next_profile < profile_times.size() && t >= profile_times[next_profile]) {
             take_snapshot(sys, t, snap);
@@ -225,6 +243,10 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
             ++next_snapshot;
         }
         if (t >= end_s || (broke && scene.time.stop_at_break)) break;
+        if (settled) {
+            result.stopped_at_verdict = true;
+            break;
+        }
         if (opts.cancel && *opts.cancel) {
             interrupted = true;
             break;
@@ -269,9 +291,20 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
         result.status = "diverged";
     } else if (broke) {
         result.status = "break";
+    } else if (steady_at_stop) {
+        result.status = "steady";
     } else {
         result.status = classify_run(hist_t, hist_eps, hist_phi, model.draw_at(t));
     }
+    if (result.status == "break" || result.status == "diverged" || result.status == "interrupted")
+        result.verdict = result.status;
+    else if (result.runaway_time_s >= 0 || result.status == "transient")
+        result.verdict = "runaway";  // P22: past a bound, or still drifting at the end
+    else if (result.status == "steady")
+        result.verdict = "steady";
+    else
+        result.verdict = "undecided";
+    result.formation_clipped = state.formation.clipped;
     result.t_end_s = t;
     result.final_state = snap;
     if (opts.final_state) *opts.final_state = state;

@@ -15,6 +15,12 @@ namespace opendraw {
 
 struct RunResult {
     std::string status;  // steady | transient | break | diverged | completed | interrupted
+    // P22's verdict: steady | runaway | break, or diverged | interrupted as the status, and
+    // undecided for a run too short to classify (status completed).
+    std::string verdict;
+    double runaway_time_s = -1;  // first sample past verdict.runaway_phi1_deg or runaway_web_length_m
+    bool stopped_at_verdict = false;  // ensemble.stop_at_verdict ended the run before time.end_s
+    long formation_clipped = 0;       // P20 factors clipped to [0.5, 1.5]
     double t_end_s = 0;
     double break_time_s = -1;
     std::string message;  // for diverged: time and node
