@@ -226,3 +226,33 @@ TEST(Verdict, AnOvershootOnlyAtStartUpIsNotABreakWhenTheStartUpIsExcluded) {
     EXPECT_NE(b.verdict, "break");
     EXPECT_LT(b.break_time_s, 0.0);
 }
+
+// ensemble.stop_at_verdict: a member stops once its verdict is settled: a break at once, a
+// runaway past its bound, a steady state once a settle window after the inputs' last change is.
+TEST(Verdict, AMemberStopsOnceItsVerdictIsSettled) {
+    Scene s;
+    s.numerics.nodes = 20;
+    s.time.end_s = 2.0;
+    s.time.sample_interval_s = 1e-3;
+    s.ensemble.stop_at_verdict = true;
+    s.verdict.settle_window_s = 0.3;
+    const RunResult steady = simulate(s, {});
+    std::printf("steady: %s at %.3g s\n", steady.verdict.c_str(), steady.t_end_s);
+    EXPECT_EQ(steady.verdict, "steady");
+    EXPECT_TRUE(steady.stopped_at_verdict);
+    EXPECT_LT(steady.t_end_s, 1.5);
+    // A perturbation until 0.4 s: no steady verdict before 0.4 s + the window.
+    Scene late = s;
+    late.perturbations.push_back({PerturbedQuantity::youngs_modulus, RampShape::step, 0.2, 0.2, 0.0, 0.97});
+    const RunResult after = simulate(late, {});
+    std::printf("after the drop: %s at %.3g s\n", after.verdict.c_str(), after.t_end_s);
+    EXPECT_GE(after.t_end_s, 0.7);
+    // A runaway bound that the start-up already passes (phi1 below 90 deg) ends the run at once.
+    Scene bound = s;
+    bound.verdict.runaway_phi1_deg = 89.0;
+    const RunResult runaway = simulate(bound, {});
+    EXPECT_EQ(runaway.verdict, "runaway");
+    EXPECT_TRUE(runaway.stopped_at_verdict);
+    EXPECT_LT(runaway.t_end_s, 0.01);
+    EXPECT_GE(runaway.runaway_time_s, 0.0);
+}

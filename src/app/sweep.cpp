@@ -118,9 +118,10 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
                 out.exit_code = r.exit_code;
                 if (r.exit_code != 130) out.row = sweep_table_row(sweep, run, r.result, stats.stats());
                 char line[400];
-                std::snprintf(line, sizeof line, "run %d (%s): %s at t = %.4g s, eps_T = %.5f, phi1 = %.2f deg", run.index,
-                              run.label.c_str(), r.result.status.c_str(), r.result.t_end_s, r.result.final_state.eps_T,
-                              r.result.final_state.phi1_deg);
+                const std::string who = run.member >= 0 ? " member " + std::to_string(run.member) : "";
+                std::snprintf(line, sizeof line, "run %d (%s%s): %s (verdict %s) at t = %.4g s, eps_T = %.5f, phi1 = %.2f deg",
+                              run.index, run.label.c_str(), who.c_str(), r.result.status.c_str(), r.result.verdict.c_str(),
+                              r.result.t_end_s, r.result.final_state.eps_T, r.result.final_state.phi1_deg);
                 out.message = line;
                 if (r.exit_code == 3) out.message += ": " + r.result.message;
             } catch (const std::exception& e) {
