@@ -46,14 +46,18 @@ struct Outcome {
     Trace trace;
 };
 
-// Runs run `index` of scenes/<sweep>.sweep.yaml under the paper's scheme (these checks show that
-// it reproduces the paper's numbers; the shipped scenes run the default integrator), with `extra`
-// overrides after the sweep's own.
+// Runs case `index` of scenes/<sweep>.sweep.yaml once, noiseless, under the paper's scheme: these
+// checks show that it reproduces the paper's numbers (the shipped sweeps run the default integrator,
+// the threshold figures as ensembles). `extra` overrides come after the sweep's own.
 inline Outcome run_sweep_case(const std::string& sweep, int index, const std::vector<std::string>& extra = {}) {
     namespace fs = std::filesystem;
     const Sweep s = load_sweep((fs::path(OPENDRAW_SOURCE_DIR) / "scenes" / (sweep + ".sweep.yaml")).string());
-    std::vector<std::string> sets = s.runs.at(index).sets;
-    sets.push_back("numerics.integrator=richardson_euler");
+    const auto run = std::find_if(s.runs.begin(), s.runs.end(), [&](const SweepRun& r) { return r.cell == index; });
+    std::vector<std::string> sets;
+    for (const std::string& set : run->sets)
+        if (!set.starts_with("ensemble.")) sets.push_back(set);
+    sets.insert(sets.end(), {"numerics.integrator=richardson_euler", "numerics.rtol=1e-6", "ensemble.members=1",
+                             "ensemble.formation.cv=0", "ensemble.stop_at_verdict=false"});
     sets.insert(sets.end(), extra.begin(), extra.end());
     const Scene scene = load_scene(s.scene_path, sets);
     Outcome out;

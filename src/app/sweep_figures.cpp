@@ -78,7 +78,7 @@ bool swept(const Sweep& sweep, const std::string& key) {
 std::string context(const Sweep& sweep, const Scene& scene, std::size_t runs_drawn) {
     std::string out;
     if (runs_drawn > 1) {
-        out += std::to_string(runs_drawn) + " runs";
+        out += std::to_string(runs_drawn) + (sweep.members > 1 ? " cases" : " runs");
         if (runs_drawn <= 8) {
             out += ": ";
             for (std::size_t i = 0; i < sweep.runs.size() && i < runs_drawn; ++i)
@@ -396,6 +396,41 @@ plot::Figure profile(const SweepPlot& p, const Sweep& sweep, const fs::path& dir
     return fig;
 }
 
+// An ensemble's map: per cell P(runaway or break) among its members, coloured by where its 95 %
+// Wilson interval lies against 50 % (P22's threshold), the percentage written in the cell.
+plot::Figure probability_map(const SweepPlot& p, const Sweep& sweep, const fs::path& dir, const Scene& scene) {
+    const Table e = read_table(dir / "ensemble.csv");
+    const Axis ax = axis_of(p.x), ay = axis_of(p.y_key);
+    const std::vector<double> x = column(e, p.x, ax.scale), y = column(e, p.y_key, ay.scale);
+    plot::Map m;
+    m.xlabel = ax.label;
+    m.ylabel = ay.label;
+    m.title = p.title;
+    for (double v : x) if (std::find(m.x.begin(), m.x.end(), v) == m.x.end()) m.x.push_back(v);
+    for (double v : y) if (std::find(m.y.begin(), m.y.end(), v) == m.y.end()) m.y.push_back(v);
+    std::sort(m.x.begin(), m.x.end());
+    std::sort(m.y.begin(), m.y.end());
+    m.categories = {{"runnable: P(runaway or break) below 50 %", plot::palette(2)},
+                    {"at the threshold: its interval contains 50 %", plot::palette(6)},
+                    {"not runnable: above 50 %", plot::palette(1)}};
+    m.cell.assign(m.x.size() * m.y.size(), -1);
+    m.annotations.assign(m.cell.size(), "");
+    for (std::size_t r = 0; r < e.rows.size(); ++r) {
+        const std::size_t ix = std::find(m.x.begin(), m.x.end(), x[r]) - m.x.begin();
+        const std::size_t iy = std::find(m.y.begin(), m.y.end(), y[r]) - m.y.begin();
+        const double pf = e.number(r, "p_runaway_or_break").value_or(NAN);
+        const double lo = e.number(r, "p_low_runaway_or_break").value_or(NAN), hi = e.number(r, "p_high_runaway_or_break").value_or(NAN);
+        m.cell[iy * m.x.size() + ix] = hi < 0.5 ? 0 : lo > 0.5 ? 2 : 1;
+        m.annotations[iy * m.x.size() + ix] = fmt("%.0f", pf * 100) + (lo < 0.5 && hi > 0.5 ? "*" : "");
+    }
+    plot::Figure fig;
+    fig.map = m;
+    fig.caption = "Cell text: P(runaway or break) in % among the " + std::to_string(sweep.members) +
+                  " members of each cell; * marks cells whose 95 % Wilson interval contains 50 % (the intervals are in "
+                  "ensemble.csv). " + caption(p, sweep, scene, e.rows.size());
+    return fig;
+}
+
 plot::Figure status_map(const SweepPlot& p, const Sweep& sweep, const Table& table, const Scene& scene) {
     const Axis ax = axis_of(p.x), ay = axis_of(p.y_key);
     const std::vector<double> x = column(table, p.x, ax.scale), y = column(table, p.y_key, ay.scale);
@@ -439,7 +474,9 @@ std::vector<fs::path> draw_sweep_figures(const Sweep& sweep, const fs::path& dir
             case SweepPlotKind::overlay: fig = overlay(p, sweep, dir, scenes.front()); break;
             case SweepPlotKind::versus: fig = versus(p, sweep, table, scenes.front()); break;
             case SweepPlotKind::profile: fig = profile(p, sweep, dir, scenes); break;
-            case SweepPlotKind::map: fig = status_map(p, sweep, table, scenes.front()); break;
+            case SweepPlotKind::map:
+                fig = sweep.members > 1 ? probability_map(p, sweep, dir, scenes.front()) : status_map(p, sweep, table, scenes.front());
+                break;
         }
         plot::write_figure(fig, dir / p.name);
         written.push_back(dir / (p.name + ".png"));

@@ -176,11 +176,12 @@ struct Ensemble {
 
 // How a run's verdict (P22) is reached: steady, runaway or break.
 struct VerdictRules {
-    // The break test ignores the start-up from the straight web of P3 (not a state any machine
-    // passes through): eps_max above the break strain before this time is not a break.
+    // The break and runaway tests ignore the start-up from the straight web of P3 (not a state
+    // any machine passes through): eps_max above the break strain, or a web past the runaway
+    // bounds, before this time decides nothing.
     double startup_s = 0.0;
     double runaway_phi1_deg = -60.0;     // phi1 below this: runaway
-    double runaway_web_length_m = 0.6;   // a free web longer than this: runaway
+    double runaway_web_length_m = 1.0;   // a free web longer than this (about 4x the steady one): runaway
     double settle_window_s = 2.0;        // stop_at_verdict: steady once the last window is settled after the inputs
 };
 

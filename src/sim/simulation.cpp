@@ -214,7 +214,7 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
             hist_eps.push_back(snap.eps_T);
             hist_phi.push_back(snap.phi1_deg);
             ++next_sample;
-            if (result.runaway_time_s < 0 &&
+            if (result.runaway_time_s < 0 && t >= rules.startup_s &&
                 (snap.phi1_deg < rules.runaway_phi1_deg || snap.web_length_m > rules.runaway_web_length_m))
                 result.runaway_time_s = t;
             if (scene.ensemble.stop_at_verdict && !settled && (result.runaway_time_s >= 0 || broke)) settled = true;
