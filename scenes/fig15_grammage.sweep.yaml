@@ -2,6 +2,16 @@
 #   opendraw sweep scenes/fig15_grammage.sweep.yaml    -> renders/fig15_grammage/fig15_*.{svg,png}
 name: fig15_grammage
 scene: fig15_grammage.yaml
+set:
+  # The threshold figure as an ensemble (docs/ensembles.md): 6 members per case with 1 % formation
+  # noise of grammage, E and roll-1 adhesion; a member stops at its verdict (a runaway past
+  # phi1 -60 deg or 1 m of web, a break, or a steady state held for 2 s after the excess grammage).
+  # rtol 1e-4 keeps the window means of eps_T within 1e-5 (bench (c)).
+  ensemble.members: 6
+  ensemble.seed: 1
+  ensemble.formation.cv: 0.01
+  ensemble.stop_at_verdict: true
+  numerics.rtol: 1.0e-4
 runs:
   - label: "6 s"
     set: {perturbations.0.duration_s: 6}

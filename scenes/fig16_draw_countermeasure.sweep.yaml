@@ -2,6 +2,16 @@
 #   opendraw sweep scenes/fig16_draw_countermeasure.sweep.yaml -> renders/fig16_draw_countermeasure/fig16_*.{svg,png}
 name: fig16_draw_countermeasure
 scene: fig16_draw_countermeasure.yaml
+set:
+  # The threshold figure as an ensemble (docs/ensembles.md): 6 members per case with 1 % formation
+  # noise of grammage, E and roll-1 adhesion; a member stops at its verdict (a runaway past
+  # phi1 -60 deg or 1 m of web, a break, or a steady state held for 2 s after the last draw step).
+  # rtol 1e-4 keeps the window means of eps_T within 1e-5 (bench (c)).
+  ensemble.members: 6
+  ensemble.seed: 1
+  ensemble.formation.cv: 0.01
+  ensemble.stop_at_verdict: true
+  numerics.rtol: 1.0e-4
 runs:
   - label: "draw 3.5 % at 15 s, 3.25 % at 25 s, 3 % at 30 s"
     set: {}

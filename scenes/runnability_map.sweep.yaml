@@ -13,12 +13,14 @@ set:
   # 50 ms. Each cell is an ensemble of 6 members with 1 % formation noise (grammage, E and
   # roll-1 adhesion, correlated over 5 cm of web); a member stops once its verdict is settled:
   # runaway when phi1 falls below -20 deg or the web passes 0.5 m (no steady state of these
-  # runs lies below -1 deg or above 0.3 m), steady when 1 s of samples has settled. rtol 1e-4
+  # runs lies below -1 deg or above 0.3 m), steady when 1.5 s of samples has settled (a drift of
+  # phi1 faster than 0.42 deg/s fails that, where the status over a whole 3 s run lets up to
+  # 0.83 deg/s pass). rtol 1e-4
   # keeps the window means of eps_T within 1e-5 on the 30 s transient of bench (c).
   verdict.startup_s: 0.05
   verdict.runaway_phi1_deg: -20
   verdict.runaway_web_length_m: 0.5
-  verdict.settle_window_s: 1.0
+  verdict.settle_window_s: 1.5
   numerics.rtol: 1.0e-4
   ensemble.members: 6
   ensemble.seed: 1

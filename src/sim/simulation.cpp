@@ -152,7 +152,11 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
     const VerdictRules& rules = scene.verdict;
     // ensemble.stop_at_verdict: a steady verdict is sought only over windows after the inputs'
     // last change (a run is not steady before its perturbation has come and gone).
-    const double settle_from = (breakpoints.empty() ? 0.0 : breakpoints.back()) + rules.settle_window_s;
+    const double last_input_change = breakpoints.empty() ? 0.0 : breakpoints.back();
+    const double settle_from = last_input_change + rules.settle_window_s;
+    // A runaway bound decides only after the start-up and the inputs' last change: Fig 16's web
+    // passes -60 deg before the draw step that saves it.
+    const double runaway_from = std::max(rules.startup_s, last_input_change);
     bool settled = false, steady_at_stop = false;
     Snapshot snap;
     ProgressLine progress(opts.progress, end_s);
@@ -214,7 +218,7 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
             hist_eps.push_back(snap.eps_T);
             hist_phi.push_back(snap.phi1_deg);
             ++next_sample;
-            if (result.runaway_time_s < 0 && t >= rules.startup_s &&
+            if (result.runaway_time_s < 0 && t >= runaway_from &&
                 (snap.phi1_deg < rules.runaway_phi1_deg || snap.web_length_m > rules.runaway_web_length_m))
                 result.runaway_time_s = t;
             if (scene.ensemble.stop_at_verdict && !settled && (result.runaway_time_s >= 0 || broke)) settled = true;
@@ -224,7 +228,7 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
                 const std::size_t i0 = static_cast<std::size_t>(first - hist_t.begin());
                 const std::vector<double> wt(hist_t.begin() + i0, hist_t.end()), we(hist_eps.begin() + i0, hist_eps.end()),
                     wp(hist_phi.begin() + i0, hist_phi.end());
-                if (classify_run(wt, we, wp, model.draw_at(t)) == "steady") settled = steady_at_stop = true;
+                if (settled_over_window(wt, we, wp, model.draw_at(t))) settled = steady_at_stop = true;
             }
         }
         while (next_profile < profile_times.size() && t >= profile_times[next_profile]) {

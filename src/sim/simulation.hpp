@@ -18,7 +18,9 @@ struct RunResult {
     // P22's verdict: steady | runaway | break, or diverged | interrupted as the status, and
     // undecided for a run too short to classify (status completed).
     std::string verdict;
-    double runaway_time_s = -1;  // first sample past verdict.runaway_phi1_deg or runaway_web_length_m
+    // First sample past verdict.runaway_phi1_deg or runaway_web_length_m after the start-up
+    // (verdict.startup_s) and the inputs' last change.
+    double runaway_time_s = -1;
     bool stopped_at_verdict = false;  // ensemble.stop_at_verdict ended the run before time.end_s
     long formation_clipped = 0;       // P20 factors clipped to [0.5, 1.5]
     double t_end_s = 0;
