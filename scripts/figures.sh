@@ -19,4 +19,4 @@ for png in renders/fig*/fig*.png renders/runnability_map/runnability_map.png; do
   [ -f "$png" ] && cp "$png" docs/gallery/
 done
 if [ -f renders/teaching_demo/snapshot_0.3.png ]; then cp renders/teaching_demo/snapshot_0.3.png docs/gallery/teaching_demo.png; fi
-echo "gallery: docs/gallery/"
+echo "gallery: docs/gallery/ (figures.sh took ${SECONDS} s)"

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <stdexcept>
 
@@ -396,12 +397,12 @@ plot::Figure profile(const SweepPlot& p, const Sweep& sweep, const fs::path& dir
     return fig;
 }
 
-// An ensemble's map: per cell P(runaway or break) among its members, coloured by where its 95 %
-// Wilson interval lies against 50 % (P22's threshold), the percentage written in the cell.
-plot::Figure probability_map(const SweepPlot& p, const Sweep& sweep, const fs::path& dir, const Scene& scene) {
-    const Table e = read_table(dir / "ensemble.csv");
+// A map over two swept keys of the rows of `t` (the sweep table, or ensemble.csv): `fill` sets
+// each row's category (an index into `categories`) and the text in its cell.
+plot::Map grid_map(const SweepPlot& p, const Table& t, std::vector<plot::Category> categories,
+                   const std::function<void(std::size_t row, int& category, std::string& text)>& fill) {
     const Axis ax = axis_of(p.x), ay = axis_of(p.y_key);
-    const std::vector<double> x = column(e, p.x, ax.scale), y = column(e, p.y_key, ay.scale);
+    const std::vector<double> x = column(t, p.x, ax.scale), y = column(t, p.y_key, ay.scale);
     plot::Map m;
     m.xlabel = ax.label;
     m.ylabel = ay.label;
@@ -410,21 +411,33 @@ plot::Figure probability_map(const SweepPlot& p, const Sweep& sweep, const fs::p
     for (double v : y) if (std::find(m.y.begin(), m.y.end(), v) == m.y.end()) m.y.push_back(v);
     std::sort(m.x.begin(), m.x.end());
     std::sort(m.y.begin(), m.y.end());
-    m.categories = {{"runnable: P(runaway or break) below 50 %", plot::palette(2)},
-                    {"at the threshold: its interval contains 50 %", plot::palette(6)},
-                    {"not runnable: above 50 %", plot::palette(1)}};
+    m.categories = std::move(categories);
     m.cell.assign(m.x.size() * m.y.size(), -1);
     m.annotations.assign(m.cell.size(), "");
-    for (std::size_t r = 0; r < e.rows.size(); ++r) {
+    for (std::size_t r = 0; r < t.rows.size(); ++r) {
         const std::size_t ix = std::find(m.x.begin(), m.x.end(), x[r]) - m.x.begin();
         const std::size_t iy = std::find(m.y.begin(), m.y.end(), y[r]) - m.y.begin();
-        const double pf = e.number(r, "p_runaway_or_break").value_or(NAN);
-        const double lo = e.number(r, "p_low_runaway_or_break").value_or(NAN), hi = e.number(r, "p_high_runaway_or_break").value_or(NAN);
-        m.cell[iy * m.x.size() + ix] = hi < 0.5 ? 0 : lo > 0.5 ? 2 : 1;
-        m.annotations[iy * m.x.size() + ix] = fmt("%.0f", pf * 100) + (lo < 0.5 && hi > 0.5 ? "*" : "");
+        fill(r, m.cell[iy * m.x.size() + ix], m.annotations[iy * m.x.size() + ix]);
     }
+    return m;
+}
+
+// An ensemble's map: per cell P(runaway or break) among its members, coloured by where its 95 %
+// Wilson interval lies against 50 % (P22's threshold), the percentage written in the cell.
+plot::Figure probability_map(const SweepPlot& p, const Sweep& sweep, const fs::path& dir, const Scene& scene) {
+    const Table e = read_table(dir / "ensemble.csv");
     plot::Figure fig;
-    fig.map = m;
+    fig.map = grid_map(p, e,
+                       {{"runnable: P(runaway or break) below 50 %", plot::palette(2)},
+                        {"at the threshold: its interval contains 50 %", plot::palette(6)},
+                        {"not runnable: above 50 %", plot::palette(1)}},
+                       [&](std::size_t r, int& category, std::string& text) {
+                           const double pf = e.number(r, "p_runaway_or_break").value_or(NAN);
+                           const double lo = e.number(r, "p_low_runaway_or_break").value_or(NAN);
+                           const double hi = e.number(r, "p_high_runaway_or_break").value_or(NAN);
+                           category = hi < 0.5 ? 0 : lo > 0.5 ? 2 : 1;
+                           text = fmt("%.0f", pf * 100) + (lo < 0.5 && hi > 0.5 ? "*" : "");
+                       });
     fig.caption = "Cell text: P(runaway or break) in % among the " + std::to_string(sweep.members) +
                   " members of each cell; * marks cells whose 95 % Wilson interval contains 50 % (the intervals are in "
                   "ensemble.csv). " + caption(p, sweep, scene, e.rows.size());
@@ -432,31 +445,18 @@ plot::Figure probability_map(const SweepPlot& p, const Sweep& sweep, const fs::p
 }
 
 plot::Figure status_map(const SweepPlot& p, const Sweep& sweep, const Table& table, const Scene& scene) {
-    const Axis ax = axis_of(p.x), ay = axis_of(p.y_key);
-    const std::vector<double> x = column(table, p.x, ax.scale), y = column(table, p.y_key, ay.scale);
-    plot::Map m;
-    m.xlabel = ax.label;
-    m.ylabel = ay.label;
-    m.title = p.title;
-    for (double v : x) if (std::find(m.x.begin(), m.x.end(), v) == m.x.end()) m.x.push_back(v);
-    for (double v : y) if (std::find(m.y.begin(), m.y.end(), v) == m.y.end()) m.y.push_back(v);
-    std::sort(m.x.begin(), m.x.end());
-    std::sort(m.y.begin(), m.y.end());
     const std::vector<std::string> statuses = {"steady", "transient", "break", "diverged", "completed"};
-    m.categories = {{"steady", plot::palette(2)}, {"transient", plot::palette(4)}, {"break (ε_{max} > break strain)", plot::palette(1)},
-                    {"diverged", {0.1, 0.1, 0.1}}, {"completed (too short to tell)", {0.6, 0.6, 0.6}}};
-    m.cell.assign(m.x.size() * m.y.size(), -1);
-    m.annotations.assign(m.cell.size(), "");
     const int status_col = table.column("status");
-    for (std::size_t r = 0; r < table.rows.size(); ++r) {
-        const std::size_t ix = std::find(m.x.begin(), m.x.end(), x[r]) - m.x.begin();
-        const std::size_t iy = std::find(m.y.begin(), m.y.end(), y[r]) - m.y.begin();
-        const auto it = std::find(statuses.begin(), statuses.end(), table.rows[r][status_col]);
-        m.cell[iy * m.x.size() + ix] = it == statuses.end() ? -1 : static_cast<int>(it - statuses.begin());
-        if (const auto e = table.number(r, "eps_T_tail_mean")) m.annotations[iy * m.x.size() + ix] = fmt("%.2f", *e * 100);
-    }
     plot::Figure fig;
-    fig.map = m;
+    fig.map = grid_map(p, table,
+                       {{"steady", plot::palette(2)}, {"transient", plot::palette(4)},
+                        {"break (ε_{max} > break strain)", plot::palette(1)}, {"diverged", {0.1, 0.1, 0.1}},
+                        {"completed (too short to tell)", {0.6, 0.6, 0.6}}},
+                       [&](std::size_t r, int& category, std::string& text) {
+                           const auto it = std::find(statuses.begin(), statuses.end(), table.rows[r][status_col]);
+                           category = it == statuses.end() ? -1 : static_cast<int>(it - statuses.begin());
+                           if (const auto e = table.number(r, "eps_T_tail_mean")) text = fmt("%.2f", *e * 100);
+                       });
     fig.caption = "Cell text: mean ε_{T} (%) over the run's tail (its last tenth). " + caption(p, sweep, scene, table.rows.size());
     return fig;
 }

@@ -221,7 +221,10 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
             if (result.runaway_time_s < 0 && t >= runaway_from &&
                 (snap.phi1_deg < rules.runaway_phi1_deg || snap.web_length_m > rules.runaway_web_length_m))
                 result.runaway_time_s = t;
-            if (scene.ensemble.stop_at_verdict && !settled && (result.runaway_time_s >= 0 || broke)) settled = true;
+            // A break ends a member only where breaks end runs (time.stop_at_break): the figure
+            // scenes run on past one, to show whether the web recovers.
+            if (scene.ensemble.stop_at_verdict && !settled && (result.runaway_time_s >= 0 || (broke && scene.time.stop_at_break)))
+                settled = true;
             if (scene.ensemble.stop_at_verdict && !settled && t >= settle_from && hist_t.size() % 100 == 0) {
                 // Steady once the last settle window, all of it after the inputs' last change, is.
                 const auto first = std::lower_bound(hist_t.begin(), hist_t.end(), t - rules.settle_window_s);

@@ -36,7 +36,7 @@ bool settled_over_window(const std::vector<double>& t, const std::vector<double>
     }
     if (c1 == 0 || c2 == 0) return false;
     e1 /= c1, e2 /= c2, p1 /= c1, p2 /= c2;
-    return std::abs(e2 - e1) < 1e-4 && std::abs(e2 - draw) < 1e-3 && std::abs(p2 - p1) < 0.5;
+    return std::abs(e2 - e1) < 1e-4 && std::abs(e2 - draw) < 5e-4 && std::abs(p2 - p1) < 0.5;
 }
 
 }  // namespace opendraw

@@ -14,7 +14,8 @@ std::string classify_run(const std::vector<double>& t_s, const std::vector<doubl
 
 // The stricter test of ensemble.stop_at_verdict over the samples of one settle window: the means
 // of its first and last fifths agree within 1e-4 in eps_T and 0.5 degrees in phi1, and the last
-// fifth's eps_T lies within 1e-3 of the draw. Over a 2 s window a drift of phi1 faster than
+// fifth's eps_T lies within 5e-4 of the draw (steady states lie within 1.5e-4; the plateau of
+// Fig 13's drops near phi1 = -33 to -40 deg, which can still recover or run away, at 1.1e-3). Over a 2 s window a drift of phi1 faster than
 // 0.31 deg/s fails it (classify_run over a 3 s run lets up to 0.83 deg/s pass).
 bool settled_over_window(const std::vector<double>& t_s, const std::vector<double>& eps_T,
                          const std::vector<double>& phi1_deg, double final_draw);
