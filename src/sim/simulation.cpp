@@ -148,7 +148,7 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
     sys.derivative(t, state.y, f0);
     ++rhs_outside;
 
-    std::vector<double> hist_t, hist_eps, hist_phi;
+    std::vector<double> hist_t, hist_eps, hist_phi, hist_length;
     const VerdictRules& rules = scene.verdict;
     // ensemble.stop_at_verdict: a steady verdict is sought only over windows after the inputs'
     // last change (a run is not steady before its perturbation has come and gone).
@@ -217,6 +217,7 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
             hist_t.push_back(t);
             hist_eps.push_back(snap.eps_T);
             hist_phi.push_back(snap.phi1_deg);
+            hist_length.push_back(snap.web_length_m);
             ++next_sample;
             if (result.runaway_time_s < 0 && t >= runaway_from &&
                 (snap.phi1_deg < rules.runaway_phi1_deg || snap.web_length_m > rules.runaway_web_length_m))
@@ -230,8 +231,8 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
                 const auto first = std::lower_bound(hist_t.begin(), hist_t.end(), t - rules.settle_window_s);
                 const std::size_t i0 = static_cast<std::size_t>(first - hist_t.begin());
                 const std::vector<double> wt(hist_t.begin() + i0, hist_t.end()), we(hist_eps.begin() + i0, hist_eps.end()),
-                    wp(hist_phi.begin() + i0, hist_phi.end());
-                if (settled_over_window(wt, we, wp, model.draw_at(t))) settled = steady_at_stop = true;
+                    wp(hist_phi.begin() + i0, hist_phi.end()), wl(hist_length.begin() + i0, hist_length.end());
+                if (settled_over_window(wt, we, wp, wl, model.draw_at(t))) settled = steady_at_stop = true;
             }
         }
         while (next_profile < profile_times.size() && t >= profile_times[next_profile]) {
