@@ -5,15 +5,18 @@ scene: fig16_draw_countermeasure.yaml
 set:
   # The threshold figure as an ensemble (docs/ensembles.md): 6 members per case with 1 %
   # formation noise of grammage, E and roll-1 adhesion, running on past a break. A member stops
-  # at its verdict: a runaway past phi1 -60 deg (the web length is no bound here: Fig 13's 4 s
-  # drop grows past 1 m and returns), or a steady state held for 4 s after the last draw step.
+  # at a runaway past phi1 -60 deg (the web length is no bound here: Fig 13's 4 s drop grows
+  # past 1 m and returns). No steady verdict ends one early: the plateau near phi1 = -40 deg
+  # that the drops pass through holds phi1, eps_T and the web length for more than 4 s and is
+  # left either way, so the settle window is 20 s: a steady verdict ends a member no sooner than
+  # 20 s after the inputs' last change.
   # rtol 1e-4 keeps the window means of eps_T within 1e-5 (bench (c)).
   ensemble.members: 6
   ensemble.seed: 1
   ensemble.formation.cv: 0.01
   ensemble.stop_at_verdict: true
   verdict.runaway_web_length_m: 100
-  verdict.settle_window_s: 4
+  verdict.settle_window_s: 20
   numerics.rtol: 1.0e-4
 runs:
   - label: "draw 3.5 % at 15 s, 3.25 % at 25 s, 3 % at 30 s"
