@@ -82,8 +82,10 @@ std::string context(const Sweep& sweep, const Scene& scene, std::size_t runs_dra
         out += std::to_string(runs_drawn) + (sweep.members > 1 ? " cases" : " runs");
         if (runs_drawn <= 8) {
             out += ": ";
-            for (std::size_t i = 0; i < sweep.runs.size() && i < runs_drawn; ++i)
-                out += (i ? "; " : "") + sweep.runs[i].label;
+            // One label per case (an ensemble's members share their case's).
+            std::size_t listed = 0;
+            for (std::size_t i = 0; i < sweep.runs.size() && listed < runs_drawn; ++i)
+                if (i == 0 || sweep.runs[i].cell != sweep.runs[i - 1].cell) out += (listed++ ? "; " : "") + sweep.runs[i].label;
         } else {
             out += " over ";
             for (std::size_t i = 0; i < sweep.keys.size(); ++i) out += (i ? " × " : "") + axis_of(sweep.keys[i]).label;
