@@ -18,7 +18,7 @@
 #include "model/initial_state.hpp"
 #include "model/model.hpp"
 #include "model/open_draw_system.hpp"
-#include "sim/status.hpp"
+#include "sim/verdict.hpp"
 
 namespace opendraw {
 
@@ -148,16 +148,8 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
     sys.derivative(t, state.y, f0);
     ++rhs_outside;
 
-    std::vector<double> hist_t, hist_eps, hist_phi, hist_length;
-    const VerdictRules& rules = scene.verdict;
-    // ensemble.stop_at_verdict: a steady verdict is sought only over windows after the inputs'
-    // last change (a run is not steady before its perturbation has come and gone).
-    const double last_input_change = breakpoints.empty() ? 0.0 : breakpoints.back();
-    const double settle_from = last_input_change + rules.settle_window_s;
-    // A runaway bound decides only after the start-up and the inputs' last change: Fig 16's web
-    // passes -60 deg before the draw step that saves it.
-    const double runaway_from = std::max(rules.startup_s, last_input_change);
-    bool settled = false, steady_at_stop = false;
+    VerdictTracker verdict(scene, breakpoints.empty() ? 0.0 : breakpoints.back());
+    bool settled = false;
     Snapshot snap;
     ProgressLine progress(opts.progress, end_s);
     bool broke = false, diverged = false, interrupted = false;
@@ -214,26 +206,8 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
         if (t >= sample_t) {
             take_snapshot(sys, t, snap);
             for (Observer* o : observers) o->on_sample(snap);
-            hist_t.push_back(t);
-            hist_eps.push_back(snap.eps_T);
-            hist_phi.push_back(snap.phi1_deg);
-            hist_length.push_back(snap.web_length_m);
             ++next_sample;
-            if (result.runaway_time_s < 0 && t >= runaway_from &&
-                (snap.phi1_deg < rules.runaway_phi1_deg || snap.web_length_m > rules.runaway_web_length_m))
-                result.runaway_time_s = t;
-            // A break ends a member only where breaks end runs (time.stop_at_break): the figure
-            // scenes run on past one, to show whether the web recovers.
-            if (scene.ensemble.stop_at_verdict && !settled && (result.runaway_time_s >= 0 || (broke && scene.time.stop_at_break)))
-                settled = true;
-            if (scene.ensemble.stop_at_verdict && !settled && t >= settle_from && hist_t.size() % 100 == 0) {
-                // Steady once the last settle window, all of it after the inputs' last change, is.
-                const auto first = std::lower_bound(hist_t.begin(), hist_t.end(), t - rules.settle_window_s);
-                const std::size_t i0 = static_cast<std::size_t>(first - hist_t.begin());
-                const std::vector<double> wt(hist_t.begin() + i0, hist_t.end()), we(hist_eps.begin() + i0, hist_eps.end()),
-                    wp(hist_phi.begin() + i0, hist_phi.end()), wl(hist_length.begin() + i0, hist_length.end());
-                if (settled_over_window(wt, we, wp, wl, model.draw_at(t))) settled = steady_at_stop = true;
-            }
+            settled = verdict.on_sample(t, snap.eps_T, snap.phi1_deg, snap.web_length_m, model.draw_at(t), broke);
         }
         while (next_profile < profile_times.size() && t >= profile_times[next_profile]) {
             take_snapshot(sys, t, snap);
@@ -299,19 +273,11 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
         result.status = "diverged";
     } else if (broke) {
         result.status = "break";
-    } else if (steady_at_stop) {
-        result.status = "steady";
     } else {
-        result.status = classify_run(hist_t, hist_eps, hist_phi, model.draw_at(t));
+        result.status = verdict.status(model.draw_at(t));
     }
-    if (result.status == "break" || result.status == "diverged" || result.status == "interrupted")
-        result.verdict = result.status;
-    else if (result.runaway_time_s >= 0 || result.status == "transient")
-        result.verdict = "runaway";  // P22: past a bound, or still drifting at the end
-    else if (result.status == "steady")
-        result.verdict = "steady";
-    else
-        result.verdict = "undecided";
+    result.verdict = verdict.verdict(result.status);
+    result.runaway_time_s = verdict.runaway_time_s();
     result.formation_clipped = state.formation.clipped;
     result.t_end_s = t;
     result.final_state = snap;
