@@ -1,8 +1,8 @@
 #include "app/ensemble_report.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <cstring>
 
 #include "app/sweep.hpp"
 #include "observe/atomic_file.hpp"
@@ -64,20 +64,20 @@ std::string ensemble_table(const Sweep& sweep, const Table& table) {
     header.insert(header.end(), {"p_runaway_or_break", "p_low_runaway_or_break", "p_high_runaway_or_break",
                                  "interval_straddles_half"});
     std::string out = row_of(header);
-    const int verdict_col = table.column("verdict"), run_col = table.column("run");
+    // The table's own cell column buckets its rows (a shard's rows are the members it ran).
+    const int verdict_col = table.column("verdict"), cell_col = table.column("cell");
+    std::vector<std::array<long, 4>> tally(sweep.cells, {0, 0, 0, 0});  // steady, runaway, break, other
+    for (const auto& row : table.rows) {
+        const int c = std::stoi(row[cell_col]);
+        if (c < 0 || c >= sweep.cells) continue;
+        const auto it = std::find_if(std::begin(kVerdicts), std::end(kVerdicts), [&](const char* v) { return row[verdict_col] == v; });
+        ++tally[c][it - std::begin(kVerdicts)];
+    }
     const std::vector<std::vector<const SweepRun*>> cells = runs_by_cell(sweep);
     for (int c = 0; c < sweep.cells; ++c) {
         if (cells[c].empty()) continue;
-        long counts[3] = {0, 0, 0}, other = 0, n = 0;
-        for (const SweepRun* run : cells[c])
-            for (const auto& row : table.rows)
-                if (std::stoi(row[run_col]) == run->index) {
-                    ++n;
-                    const auto it = std::find_if(std::begin(kVerdicts), std::end(kVerdicts),
-                                                 [&](const char* v) { return row[verdict_col] == v; });
-                    if (it == std::end(kVerdicts)) ++other;
-                    else ++counts[it - std::begin(kVerdicts)];
-                }
+        const long counts[3] = {tally[c][0], tally[c][1], tally[c][2]}, other = tally[c][3];
+        const long n = counts[0] + counts[1] + counts[2] + other;
         if (n == 0) continue;
         std::vector<std::string> cells_out = {std::to_string(c), cells[c].front()->label};
         cells_out.insert(cells_out.end(), cells[c].front()->values.begin(), cells[c].front()->values.end());

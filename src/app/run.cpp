@@ -137,7 +137,7 @@ int run_command(const CliArgs& args) {
     if (scene.ensemble.is_ensemble()) {
         CliArgs sweep_args = args;
         sweep_args.render = !args.no_render && scene.outputs.any_image();
-        return run_sweep(ensemble_sweep(args.scene_path, args.sets), sweep_args);
+        return run_sweep(ensemble_sweep(args.scene_path, args.sets, scene), sweep_args);
     }
     const fs::path dir = args.out_dir ? fs::path(*args.out_dir) : fs::path("renders") / scene.name;
     if (fs::exists(dir) && !fs::is_directory(dir)) {

@@ -1,7 +1,6 @@
 #include "observe/summary.hpp"
 
 #include <algorithm>
-
 #include <utility>
 #include <vector>
 

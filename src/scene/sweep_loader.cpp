@@ -322,8 +322,7 @@ Sweep load_sweep(const std::string& path, const std::vector<std::string>& extra_
     return SweepReader(path).read(extra_sets);
 }
 
-Sweep ensemble_sweep(const std::string& scene_path, const std::vector<std::string>& sets) {
-    const Scene scene = load_scene(scene_path, sets);
+Sweep ensemble_sweep(const std::string& scene_path, const std::vector<std::string>& sets, const Scene& scene) {
     Sweep s;
     s.name = scene.name;
     s.source_file = scene_path;

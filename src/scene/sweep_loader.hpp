@@ -29,7 +29,9 @@ inline constexpr std::array<std::string_view, 6> kOverlayColumns = {"eps_T",    
 Sweep load_sweep(const std::string& path, const std::vector<std::string>& extra_sets = {});
 
 // `opendraw run` of a scene whose ensemble has several members: one cell, a run per member, and
-// overlays of eps_T and phi1 (the members' median and band). The scene must load.
-Sweep ensemble_sweep(const std::string& scene_path, const std::vector<std::string>& sets);
+// overlays of eps_T and phi1 (the members' median and band). `scene` is the scene at scene_path
+// loaded with `sets`.
+struct Scene;
+Sweep ensemble_sweep(const std::string& scene_path, const std::vector<std::string>& sets, const Scene& scene);
 
 }  // namespace opendraw
