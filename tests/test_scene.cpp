@@ -273,7 +273,7 @@ TEST_F(SceneLoader, MissingFile) {
         load_scene(path);
         ADD_FAILURE() << "no SceneError";
     } catch (const SceneError& e) {
-        EXPECT_EQ(std::string(e.what()), path + ": cannot read scene file");
+        EXPECT_EQ(std::string(e.what()), path + ": cannot read scene file: No such file or directory");
     }
     EXPECT_THROW(load_scene(dir_.string()), SceneError);  // a directory
 }
@@ -383,7 +383,7 @@ TEST_F(SceneLoader, OtherRanges) {
     expect_error("machine:\n  draw: -1\n", "2:machine.draw: ", {"(got '-1')", "valid: > -1"});
     expect_error("forces: {contact_radius_factor: 1.5}\n", "1:forces.contact_radius_factor: ", {"valid: (0, 1]"});
     expect_error("buckling: {compression: 1}\n", "1:buckling.compression: ", {"valid: (0, 1)"});
-    expect_error("name: my/run\n", "1:name: ", {"'my/run'", "valid: [A-Za-z0-9_.-]+"});
+    expect_error("name: my/run\n", "1:name: ", {"'my/run'", "valid: 1-100 characters of [A-Za-z0-9_.-]"});
     expect_error("name: ..\n", "1:name: ", {"not '.' or '..'"});
 }
 

@@ -10,6 +10,7 @@
 
 #include "model/formation_noise.hpp"
 #include "observe/atomic_file.hpp"
+#include "scene/input_file.hpp"
 #include "scene/sweep_loader.hpp"
 
 namespace opendraw {
@@ -65,11 +66,7 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text, const f
     return records;
 }
 
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw std::runtime_error(path.string() + ": cannot read");
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string read_text(const fs::path& path) { return read_input_file(path.string(), "table", kMaxTableFileBytes); }
 
 }  // namespace
 

@@ -1,6 +1,9 @@
 #include "encode/png.hpp"
 
+#include <fcntl.h>
 #include <png.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -33,6 +36,8 @@ struct Reader {
     png_structp png = nullptr;
     png_infop info = nullptr;
     PngMessage message;
+    png_uint_32 width = 0, height = 0;  // the header's size, kept when refused as too large
+    bool too_large = false;
     ~Reader() {
         png_destroy_read_struct(&png, &info, nullptr);
         if (file) std::fclose(file);
@@ -57,6 +62,13 @@ bool decode(Reader& r, Image& image) {
     png_init_io(r.png, r.file);
     png_set_sig_bytes(r.png, 8);
     png_read_info(r.png, r.info);
+    // Checked before a byte of pixels is allocated: a header may claim any size.
+    r.width = png_get_image_width(r.png, r.info), r.height = png_get_image_height(r.png, r.info);
+    if (r.width > kMaxImageSide || r.height > kMaxImageSide ||
+        static_cast<unsigned long long>(r.width) * r.height > kMaxImagePixels) {
+        r.too_large = true;
+        return false;
+    }
     png_set_expand(r.png);  // palette -> RGB, gray 1/2/4 -> 8 bit, tRNS -> alpha
     png_set_scale_16(r.png);
     png_set_strip_alpha(r.png);
@@ -67,7 +79,6 @@ bool decode(Reader& r, Image& image) {
     if (png_get_channels(r.png, r.info) != 3 || png_get_bit_depth(r.png, r.info) != 8 ||
         png_get_rowbytes(r.png, r.info) != width * 3)
         png_error(r.png, "pixel format not convertible to 8-bit RGB");
-    // libpng's default limits (1e6 x 1e6) keep these within int.
     image = Image(static_cast<int>(width), static_cast<int>(height));
     for (int pass = 0; pass < passes; ++pass)
         for (png_uint_32 y = 0; y < height; ++y) png_read_row(r.png, image.pixel(0, static_cast<int>(y)), nullptr);
@@ -90,9 +101,20 @@ bool encode(Writer& w, const Image& image) {
 
 Image read_png(const fs::path& path) {
     const std::string name = path.string();
+    // Opened without blocking (a FIFO would wait for a writer) and checked on the open file.
     Reader r;
-    r.file = std::fopen(path.c_str(), "rb");
-    if (!r.file) throw ImageError(name + ": cannot open: " + std::strerror(errno));
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) throw ImageError(name + ": cannot open: " + std::strerror(errno));
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        ::close(fd);
+        throw ImageError(name + ": not a regular file");
+    }
+    r.file = ::fdopen(fd, "rb");
+    if (!r.file) {
+        ::close(fd);
+        throw ImageError(name + ": cannot open: " + std::strerror(errno));
+    }
     png_byte signature[8];
     if (std::fread(signature, 1, sizeof signature, r.file) != sizeof signature) {
         if (std::ferror(r.file)) throw ImageError(name + ": cannot read: " + std::strerror(errno));
@@ -102,7 +124,12 @@ Image read_png(const fs::path& path) {
     r.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &r.message, on_error, on_warning);
     if (!r.png || !(r.info = png_create_info_struct(r.png))) throw ImageError(name + ": out of memory");
     Image image;
-    if (!decode(r, image))
+    const bool decoded = decode(r, image);
+    if (r.too_large)
+        throw ImageError(name + ": image too large (" + std::to_string(r.width) + "x" + std::to_string(r.height) +
+                         "); valid: at most " + std::to_string(kMaxImageSide) + " pixels a side and " +
+                         std::to_string(kMaxImagePixels) + " pixels");
+    if (!decoded)
         throw ImageError(name + (std::feof(r.file) ? ": truncated PNG (" : ": corrupt PNG (") + r.message.text + ")");
     return image;
 }

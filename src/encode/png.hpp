@@ -15,6 +15,10 @@ void write_png(const std::filesystem::path& path, const Image& image);
 // Reads any PNG as 8-bit RGB: 16-bit is scaled to 8, gray is replicated, palettes are expanded and
 // alpha (or tRNS transparency) is dropped, not composited: a pixel keeps its colour whatever its
 // opacity. Throws ImageError("<path>: <reason>") on a missing, unreadable or corrupt file.
+// A header larger than these is refused before its pixels are allocated (2^26 RGB pixels are
+// 192 MiB).
+inline constexpr unsigned kMaxImageSide = 16384;
+inline constexpr unsigned long long kMaxImagePixels = 1ull << 26;
 Image read_png(const std::filesystem::path& path);
 
 }  // namespace opendraw

@@ -69,4 +69,14 @@ int min_nodes_to_adhere(const Scene& s) {
     return std::max(3, static_cast<int>(std::floor(free_length / a0_max)) + 2);
 }
 
+double min_roll2_adhesion_N_per_m(const Scene& s) {
+    const Geometry& g = s.geometry;
+    const double alpha = std::acos((g.roll1_radius_m + g.roll2_radius_m) / g.center_distance_m);
+    const double free_length = (g.roll1_radius_m + g.roll2_radius_m) * std::tan(alpha);
+    const double a0 = free_length / (s.numerics.nodes - 1);
+    const double v2 = s.machine.speed_m_per_s;
+    const WebMaterial& w = s.web;
+    return w.density_kg_per_m3 * w.thickness_m * a0 * v2 * v2 / g.roll2_radius_m;
+}
+
 }  // namespace opendraw

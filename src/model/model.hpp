@@ -58,5 +58,8 @@ Model make_model(const Scene& scene);
 // nominal speed: m0 v1^2 / r1 < W_a' W with m0 = rho a0 T W (P14 compares a per-node force with
 // a per-width adhesion, so coarse webs fly off fast rolls). 3 when adhesion is infinite.
 int min_nodes_to_adhere(const Scene& scene);
+// The roll-2 adhesion (per width) below which the node on roll 2 leaves it by its centrifugal
+// force alone, rho T a0 v2^2 / r2: each new end node would leave at once.
+double min_roll2_adhesion_N_per_m(const Scene& scene);
 
 }  // namespace opendraw

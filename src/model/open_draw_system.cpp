@@ -254,10 +254,13 @@ void OpenDrawSystem::update_health() {
 double OpenDrawSystem::event_margin() const {
     // Each condition as a signed margin in its own natural unit; > 0 exactly when it holds.
     const Probe& p = probe_;
-    double g = (p.roll1_normal_force_N - p.roll1_threshold_N) / p.roll1_threshold_N;
+    // An infinite adhesion never releases: its margin would be -inf/inf, a NaN.
+    double g = p.attach_margin_m / model_.a0;
+    if (std::isfinite(p.roll1_threshold_N))
+        g = std::max(g, (p.roll1_normal_force_N - p.roll1_threshold_N) / p.roll1_threshold_N);
     if (std::isfinite(model_.roll2_adhesion_N_per_m))
         g = std::max(g, (p.roll2_normal_force_N - p.roll2_threshold_N) / p.roll2_threshold_N);
-    return std::max(g, p.attach_margin_m / model_.a0);
+    return g;
 }
 
 double OpenDrawSystem::max_step_s() const {

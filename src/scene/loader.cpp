@@ -2,6 +2,8 @@
 // keys of one map, so unknown-key messages and the parsing can never disagree.
 #include "scene/loader.hpp"
 
+#include "scene/input_file.hpp"
+
 #include "model/model.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -27,6 +29,15 @@
 #include <utility>
 
 namespace opendraw {
+
+bool is_valid_name(const std::string& name) {
+    return !name.empty() && name.size() <= kMaxNameLength && name != "." && name != ".." &&
+           std::all_of(name.begin(), name.end(), [](char c) {
+               return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+                      c == '.' || c == '-';
+           });
+}
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -34,7 +45,6 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // Far beyond any useful resolution; catches typos such as 1600000 before they exhaust memory.
 constexpr int kMaxNodes = 100000;
 constexpr int kMaxExtrapolations = 10;
-constexpr std::string_view kNameRule = "[A-Za-z0-9_.-]+, not '.' or '..'";
 
 constexpr std::pair<std::string_view, Experiment> kExperiments[] = {
     {"open_draw", Experiment::open_draw}, {"buckling", Experiment::buckling}};
@@ -352,11 +362,7 @@ Where Loader::where_of(const std::string& key) const {
 }
 
 YAML::Node Loader::parse_file() const {
-    std::error_code ignored;
-    std::ifstream in(file_, std::ios::binary);
-    if (!in || std::filesystem::is_directory(file_, ignored)) throw SceneError(file_ + ": cannot read scene file");
-    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-    if (in.bad()) throw SceneError(file_ + ": cannot read scene file");
+    const std::string text = read_input_file(file_, "scene file", kMaxSceneFileBytes);
 
     std::vector<YAML::Node> documents;
     try {
@@ -830,11 +836,7 @@ void Loader::read_perturbation(const Field& item) {
 
 void Loader::check_name() const {
     const std::string& name = scene_.name;
-    const bool ok = !name.empty() && name != "." && name != ".." && std::all_of(name.begin(), name.end(), [](char c) {
-        return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '.' ||
-               c == '-';
-    });
-    if (ok) return;
+    if (is_valid_name(name)) return;
     const bool from_file_name = !given_.contains("name");
     fail(where_of("name"), "name",
          "'" + name + "' is not a valid output folder name" +
@@ -871,6 +873,13 @@ void Loader::check_relations() {
         fail(where_of("time.sample_interval_s"), "time.sample_interval_s",
              "must not exceed time.end_s = " + format(t.end_s) + " s (got " + format(t.sample_interval_s) +
                  " s); valid: (0, " + format(t.end_s) + "] s");
+    // Work and disk bounded by the scene: a tiny positive interval would write for ever.
+    if (t.end_s / t.sample_interval_s > static_cast<double>(kMaxSampleRows))
+        fail(where_of("time.sample_interval_s"), "time.sample_interval_s",
+             "gives " + format(std::floor(t.end_s / t.sample_interval_s) + 1) + " rows of timeseries.csv over " +
+                 format(t.end_s) + " s, more than the limit of " + std::to_string(kMaxSampleRows) +
+                 " rows per run (got " + format(t.sample_interval_s) + " s); valid: >= " +
+                 format(t.end_s / static_cast<double>(kMaxSampleRows)) + " s");
 
     // Output instants within the run, in order (consumers step through them; the order in the
     // file carries no meaning).
@@ -899,6 +908,16 @@ void Loader::check_relations() {
     if (o.movie.enabled && o.movie.start_s > t.end_s)
         fail(where_of("outputs.movie.start_s"), "outputs.movie.start_s",
              "must not exceed time.end_s = " + format(t.end_s) + " s; valid: [0, " + format(t.end_s) + "] s");
+    if (o.movie.enabled) {
+        const double frames = (t.end_s - o.movie.start_s) / o.movie.sim_seconds_per_video_second * o.movie.fps;
+        if (frames > static_cast<double>(kMaxMovieFrames))
+            fail(where_of("outputs.movie.sim_seconds_per_video_second"), "outputs.movie.sim_seconds_per_video_second",
+                 "gives " + format(std::floor(frames) + 1) + " frames, more than the limit of " +
+                     std::to_string(kMaxMovieFrames) + " frames per movie (got " +
+                     format(o.movie.sim_seconds_per_video_second) + " s); valid: >= " +
+                     format((t.end_s - o.movie.start_s) * o.movie.fps / static_cast<double>(kMaxMovieFrames)) +
+                     " s, or a later outputs.movie.start_s");
+    }
     const RenderOptions& r = scene_.render;
     const double strain_max = r.strain_max < 0 ? scene_.web.break_strain : r.strain_max;
     if (!(strain_max > r.strain_min))
@@ -916,6 +935,13 @@ void Loader::check_relations() {
                  "too few nodes for the web to adhere to roll 1 at " + format(scene_.machine.speed_m_per_s * 60.0) +
                      " m/min: one node's centrifugal force m v1^2/r1 exceeds the adhesion W_a' W (got " +
                      std::to_string(scene_.numerics.nodes) + "); valid: >= " + std::to_string(n_min));
+        const double roll2_min = min_roll2_adhesion_N_per_m(scene_);
+        if (!(scene_.adhesion.roll2_N_per_m > roll2_min))
+            fail(where_of("adhesion.roll2_J_per_m2"), "adhesion.roll2_J_per_m2",
+                 "too small for the web to stay on roll 2 at " + format(scene_.machine.speed_m_per_s * 60.0) +
+                     " m/min: one node's centrifugal force m v2^2/r2 exceeds the adhesion (got " +
+                     format(scene_.adhesion.roll2_N_per_m) + " J/m^2); valid: > " + format(roll2_min) +
+                     " J/m^2 at " + std::to_string(scene_.numerics.nodes) + " nodes, or .inf");
     }
 
     // Keys of one integrator given to another would be silently ignored (the default changed from

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scene/scene.hpp"
@@ -14,6 +15,15 @@ namespace opendraw {
 //                                                      left out, with its colon, for defaulted values)
 //   "<file>:<line>:<column>: YAML syntax error: <message>"
 //   "<file>: cannot read scene file"
+// Limits on what a scene may ask for, checked before any work (README, "Limits").
+inline constexpr long kMaxSampleRows = 1'000'000;   // timeseries.csv rows per run
+inline constexpr long kMaxMovieFrames = 100'000;    // 55 min of video at 30 fps
+
+// Names that become a folder or a file name (scenes, sweeps, plots): one path component.
+inline constexpr std::size_t kMaxNameLength = 100;
+inline constexpr std::string_view kNameRule = "1-100 characters of [A-Za-z0-9_.-], not '.' or '..'";
+bool is_valid_name(const std::string& name);
+
 struct SceneError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };

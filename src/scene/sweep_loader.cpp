@@ -15,6 +15,7 @@
 #include <set>
 #include <thread>
 
+#include "scene/input_file.hpp"
 #include "scene/loader.hpp"
 
 namespace opendraw {
@@ -43,12 +44,12 @@ public:
     }
 
     YAML::Node parse() const {
-        std::ifstream in(file_, std::ios::binary);
-        std::error_code ignored;
-        if (!in || fs::is_directory(file_, ignored)) throw SceneError(file_ + ": cannot read sweep file");
-        const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        const std::string text = read_input_file(file_, "sweep file", kMaxSceneFileBytes);
         try {
-            YAML::Node root = YAML::Load(text);
+            const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+            if (documents.size() > 1)
+                fail(documents[1], "(document)", "a second YAML document; valid: one document per file");
+            YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
             if (!root.IsMap()) fail(root, "(document)", "must be a map; valid: keys name, scene, set, runs|grid, jobs, plots");
             return root;
         } catch (const YAML::Exception& e) {
@@ -129,6 +130,8 @@ public:
         if (kind_it == std::end(kKinds)) fail(node, key + ".kind", "unknown or missing plot kind '" + kind + "'; valid: " + join(kKinds, " | "));
         p.kind = static_cast<SweepPlotKind>(kind_it - std::begin(kKinds));
         if (p.name.empty()) fail(node, key + ".name", "missing; valid: a file stem such as fig13_eps_T");
+        if (!is_valid_name(p.name))
+            fail(node["name"], key + ".name", "'" + p.name + "' is not a valid file name; valid: " + std::string(kNameRule));
         const auto need_y = [&](const auto& columns) {
             if (p.y.empty()) fail(node, key + ".y", "missing; valid: " + join(columns, ", "));
             for (const std::string& y : p.y)
@@ -191,6 +194,11 @@ public:
         s.scene_path = (fs::path(file_).parent_path() / s.scene_path).lexically_normal().string();
         if (s.name.empty()) s.name = fs::path(file_).stem().string();
         if (s.name.ends_with(".sweep")) s.name.resize(s.name.size() - 6);
+        if (!is_valid_name(s.name))
+            fail(root["name"], "name",
+                 "'" + s.name + "' is not a valid output folder name" +
+                     (root["name"] ? "" : " (taken from the file name; set name: in the sweep)") +
+                     "; valid: " + std::string(kNameRule));
         if (have_runs == have_grid) fail(root, "runs", "give exactly one of runs (a list) and grid (a map of lists)");
 
         std::vector<std::vector<std::pair<std::string, std::string>>> run_sets;

@@ -169,13 +169,26 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
         }
         sys.update_health();
         const Probe& probe = sys.probe();
-        if (events_now == 8 && probe.release1()) {
-            // Each new node releases at once: its centrifugal force alone beats the adhesion.
-            char buf[256];
-            std::snprintf(buf, sizeof buf,
-                          "release cascade at t = %.9g s: a new node on roll 1 is released at once (normal force %.4g N "
-                          "over the adhesion %.4g N); the web cannot adhere at this speed with nodes of %.3g m",
-                          t, probe.roll1_normal_force_N, probe.roll1_threshold_N, model.a0);
+        if (events_now == 8 && probe.any_event()) {
+            // Eight events at one instant and another pending: each new boundary node leaves at
+            // once (its centrifugal force alone beats the adhesion), so time would stand still.
+            char buf[320];
+            if (probe.release1())
+                std::snprintf(buf, sizeof buf,
+                              "release cascade at t = %.9g s: a new node on roll 1 is released at once (normal force "
+                              "%.4g N over the adhesion %.4g N); the web cannot adhere at this speed with nodes of %.3g m",
+                              t, probe.roll1_normal_force_N, probe.roll1_threshold_N, model.a0);
+            else if (probe.release2())
+                std::snprintf(buf, sizeof buf,
+                              "release cascade at t = %.9g s: the node on roll 2 is released at once (normal force "
+                              "%.4g N over the adhesion %.4g N); the web cannot stay on roll 2 at this speed: raise "
+                              "adhesion.roll2_J_per_m2",
+                              t, probe.roll2_normal_force_N, probe.roll2_threshold_N);
+            else
+                std::snprintf(buf, sizeof buf,
+                              "attach cascade at t = %.9g s: a free node lies inside roll 2 after %d take-ups at this "
+                              "instant",
+                              t, events_now);
             result.message = buf;
             diverged = true;
             break;
