@@ -1,4 +1,5 @@
-# Fig 15: excess grammage held for 6, 7, 8, 9 and 10 s.
+# Fig 15: excess grammage held for 5 (below the paper's range: it brackets the threshold), 6, 7,
+# 8, 9 and 10 s.
 #   opendraw sweep scenes/fig15_grammage.sweep.yaml    -> renders/fig15_grammage/fig15_*.{svg,png}
 name: fig15_grammage
 scene: fig15_grammage.yaml
@@ -19,6 +20,8 @@ set:
   verdict.settle_window_s: 20
   numerics.rtol: 1.0e-4
 runs:
+  - label: "5 s"
+    set: {perturbations.0.duration_s: 5}
   - label: "6 s"
     set: {perturbations.0.duration_s: 6}
   - label: "7 s"

@@ -61,11 +61,13 @@ TEST(FigureEnsembles, Fig13_3sDropHoldsAnd5sDropFails) {
     EXPECT_TRUE(c[2].fails()) << c[2].label;
 }
 
-// Fig 15: the longest holds of excess grammage (8, 9 and 10 s) run away (or break) in every
-// member, as in the paper. The shorter ones are printed: under the default integrator and the
-// any_node take-up they fail too (docs/ensembles.md), where the paper's 6 and 7 s recover.
-TEST(FigureEnsembles, Fig15_LongHoldsFail) {
+// Fig 15: the 5 s hold recovers in every member and the longest holds (8, 9 and 10 s) run away (or
+// break) in every member, as in the paper, so the hold threshold is bracketed inside the sweep.
+// The 6 and 7 s holds are printed: under the default integrator and the any_node take-up they fail
+// too (docs/ensembles.md), where the paper's 6 and 7 s recover.
+TEST(FigureEnsembles, Fig15_5sHoldsAndLongHoldsFail) {
     const std::vector<Case> c = run_ensemble_sweep("fig15_grammage");
-    ASSERT_EQ(c.size(), 5u);
-    for (std::size_t i = 2; i < 5; ++i) EXPECT_TRUE(c[i].fails()) << c[i].label;
+    ASSERT_EQ(c.size(), 6u);
+    EXPECT_TRUE(c[0].holds()) << c[0].label;
+    for (std::size_t i = 3; i < 6; ++i) EXPECT_TRUE(c[i].fails()) << c[i].label;
 }

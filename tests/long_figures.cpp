@@ -91,11 +91,11 @@ TEST(Figures, Fig16_DrawStopsTheRunaway) {
 // phi1 = 0.94 deg by 30 s in both builds. The 7 s case is cut at 40 s, where the trend is already
 // 20 s long.
 TEST(Figures, Fig15_5sGrammageReturns) {
-    EXPECT_TRUE(recovery(run_sweep_case("fig15_grammage", 0, {"perturbations.0.duration_s=5"}), 5.0).returned());
+    EXPECT_TRUE(recovery(run_sweep_case("fig15_grammage", 0), 5.0).returned());
 }
 
 TEST(Figures, Fig15_7sGrammageRunsAway) {
-    const Outcome o = run_sweep_case("fig15_grammage", 1, {"time.end_s=40"});
+    const Outcome o = run_sweep_case("fig15_grammage", 2, {"time.end_s=40"});
     EXPECT_FALSE(recovery(o, 5.0).recovered());
     const Trace& t = o.trace;
     const double phi_20 = t.mean(t.phi1, 18, 20), phi_30 = t.mean(t.phi1, 28, 30), phi_40 = t.mean(t.phi1, 38, 40);
