@@ -36,9 +36,13 @@ inline std::string read_text(const std::filesystem::path& p) {
 // Runs `opendraw <args>` with the working directory `cwd`. The output goes to a file of its own:
 // ctest -j runs tests that share a cwd (the source tree) at once, and one shared file let one
 // test read or remove another's output.
-inline CommandResult run_opendraw(const std::filesystem::path& cwd, const std::string& args) {
+// With timeout_s > 0 a command still running then is killed and the result's exit code is 124:
+// a regression to a hang fails its test instead of stalling the suite.
+inline CommandResult run_opendraw(const std::filesystem::path& cwd, const std::string& args, int timeout_s = 0) {
     const auto log = scratch_dir("output") / "cmd_output";
-    const std::string cmd = "cd '" + cwd.string() + "' && '" OPENDRAW_BIN "' " + args + " > '" + log.string() + "' 2>&1";
+    const std::string prefix = timeout_s > 0 ? "timeout " + std::to_string(timeout_s) + " " : "";
+    const std::string cmd =
+        "cd '" + cwd.string() + "' && " + prefix + "'" OPENDRAW_BIN "' " + args + " > '" + log.string() + "' 2>&1";
     const int status = std::system(cmd.c_str());
     CommandResult r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(log)};
     std::filesystem::remove_all(log.parent_path());

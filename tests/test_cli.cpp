@@ -38,6 +38,10 @@ const BadInput kBadInputs[] = {
     {"sample_longer_than_run", "time:\n  end_s: 0.01\n  sample_interval_s: 0.1\n", "", "bad.yaml:3:time.sample_interval_s:"},
     {"unknown_set_path", "name: x\n", "--set machine.speeed_m_per_min=1600", "bad.yaml:--set:machine.speeed_m_per_min: unknown key; did you mean"},
     {"set_out_of_range", "name: x\n", "--set numerics.nodes=1", "bad.yaml:--set:numerics.nodes:"},
+    // Issue 29: values the old range let through that hung a run or wrote without bound.
+    {"roll2_adhesion_below_centrifugal", "adhesion:\n  roll2_J_per_m2: 0.5\n", "", "bad.yaml:2:adhesion.roll2_J_per_m2: too small"},
+    {"rows_without_bound", "time:\n  end_s: 0.01\n  sample_interval_s: 1.0e-12\n", "", "bad.yaml:3:time.sample_interval_s: gives"},
+    {"frames_without_bound", "outputs:\n  movie:\n    sim_seconds_per_video_second: 1.0e-9\n", "", "bad.yaml:3:outputs.movie.sim_seconds_per_video_second: gives"},
 };
 
 class BadInputTest : public ::testing::TestWithParam<BadInput> {};

@@ -1,0 +1,157 @@
+// Issue 29: what a fuzzing campaign found, by class. Each case hung, diverged, read or wrote
+// without bound, or wrote outside its folder before the fix; now it ends within seconds with the
+// documented exit code (0, 2 or 3) and writes nothing where it must not.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <zlib.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "cli_helpers.hpp"
+#include "encode/png.hpp"
+#include "scene/input_file.hpp"
+#include "scene/loader.hpp"
+
+using namespace opendraw::testing;
+namespace fs = std::filesystem;
+
+// Class 1: a roll-2 adhesion the node on roll 2 cannot hold by its own centrifugal force is
+// refused as input; one just above it ends the run at the start-up's cascade with a message
+// (exit 3) instead of taking releases and take-ups at one instant for ever.
+TEST(HostileInput, SmallRoll2AdhesionIsRefusedOrEndsWithACascade) {
+    const fs::path dir = scratch_dir("roll2");
+    write_text(dir / "s.yaml", "name: s\ntime: {end_s: 0.005}\nadhesion:\n  roll2_J_per_m2: 0.9\n");
+    const CommandResult r = run_opendraw(dir, "run s.yaml --out o --no-render --quiet", 30);
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    EXPECT_NE(r.output.find("cascade at t = "), std::string::npos) << r.output;
+    EXPECT_NE(read_text(dir / "o" / "summary.json").find("\"status\": \"diverged\""), std::string::npos);
+    for (const char* a : {"0.01", "0.5"}) {
+        const CommandResult bad = run_opendraw(dir, std::string("run s.yaml --out o2 --set adhesion.roll2_J_per_m2=") + a);
+        EXPECT_EQ(bad.exit_code, 2) << bad.output;
+        EXPECT_NE(bad.output.find("s.yaml:--set:adhesion.roll2_J_per_m2: too small"), std::string::npos) << bad.output;
+        EXPECT_NE(bad.output.find("; valid: > 0.696"), std::string::npos) << bad.output;
+        EXPECT_FALSE(fs::exists(dir / "o2"));
+    }
+    fs::remove_all(dir);
+}
+
+// Class 2: "never releases" (.inf) runs under every adaptive integrator; its event margin was
+// -inf/inf, a NaN, and event location failed within 0.3 ms.
+TEST(HostileInput, InfiniteRoll1AdhesionRunsUnderEveryIntegrator) {
+    const fs::path dir = scratch_dir("inf_adhesion");
+    write_text(dir / "s.yaml", "name: s\ntime: {end_s: 0.005}\nadhesion:\n  roll1_J_per_m2: .inf\n");
+    for (const char* integrator : {"seulex", "rodas", "gbs", "dop853", "rkc", "richardson_euler"}) {
+        const CommandResult r =
+            run_opendraw(dir, std::string("run s.yaml --out o --no-render --quiet --set numerics.integrator=") + integrator);
+        EXPECT_EQ(r.exit_code, 0) << integrator << "\n" << r.output;
+        const std::string summary = read_text(dir / "o" / "summary.json");
+        EXPECT_NE(summary.find("\"releases\": 0"), std::string::npos) << integrator << "\n" << summary;
+        fs::remove_all(dir / "o");
+    }
+    fs::remove_all(dir);
+}
+
+// Class 3: inputs that are not regular files, or too large, are refused before they are read.
+TEST(HostileInput, InputsThatAreNotFilesOrTooLargeAreRefused) {
+    const fs::path dir = scratch_dir("inputs");
+    ASSERT_EQ(::mkfifo((dir / "fifo.yaml").c_str(), 0600), 0);
+    std::string big(opendraw::kMaxSceneFileBytes + 1, '#');
+    write_text(dir / "big.yaml", big);
+    const struct {
+        std::string args, message;
+    } cases[] = {
+        {"run fifo.yaml --out o", "fifo.yaml: cannot read scene file: not a regular file"},
+        {"validate fifo.yaml", "fifo.yaml: cannot read scene file: not a regular file"},
+        {"sweep fifo.yaml --out o", "fifo.yaml: cannot read sweep file: not a regular file"},
+        {"run /dev/zero --out o", "/dev/zero: cannot read scene file: not a regular file"},
+        {"run big.yaml --out o", "big.yaml: scene file too large (1048577 bytes); valid: at most 1 MiB"},
+        {"diff fifo.yaml fifo.yaml", "fifo.yaml: not a regular file"},
+    };
+    for (const auto& c : cases) {
+        // A regression (a blocking open of the FIFO) is exit 124, not a stall.
+        const CommandResult r = run_opendraw(dir, c.args, 20);
+        EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+        EXPECT_FALSE(fs::exists(dir / "o")) << c.args;
+    }
+    fs::remove_all(dir);
+}
+
+namespace {
+
+void put_u32(std::string& s, std::uint32_t v) {
+    for (int shift = 24; shift >= 0; shift -= 8) s.push_back(static_cast<char>((v >> shift) & 0xff));
+}
+
+void put_chunk(std::string& png, const char* type, const std::string& data) {
+    put_u32(png, static_cast<std::uint32_t>(data.size()));
+    const std::string body = std::string(type, 4) + data;
+    png += body;
+    put_u32(png, static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), body.size())));
+}
+
+}  // namespace
+
+// Class 3: a PNG whose header claims 100000 x 100000 pixels (a valid header, CRCs right) is
+// refused from the header, before 30 GB of pixels are allocated.
+TEST(HostileInput, PngHeaderClaimingAHugeImageIsRefused) {
+    const fs::path dir = scratch_dir("huge_png");
+    std::string png = "\x89PNG\r\n\x1a\n";
+    std::string ihdr;
+    put_u32(ihdr, 100000), put_u32(ihdr, 100000);
+    ihdr += std::string("\x08\x02\x00\x00\x00", 5);  // 8-bit RGB, deflate, no filter, no interlace
+    put_chunk(png, "IHDR", ihdr);
+    put_chunk(png, "IDAT", std::string("\x78\x9c\x03\x00\x00\x00\x00\x01", 8));
+    put_chunk(png, "IEND", "");
+    write_text(dir / "huge.png", png);
+    try {
+        (void)opendraw::read_png(dir / "huge.png");
+        ADD_FAILURE() << "no error";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("image too large (100000x100000); valid: at most 16384 pixels a side"),
+                  std::string::npos)
+            << e.what();
+    }
+    const CommandResult r = run_opendraw(dir, "diff huge.png huge.png --out d.png");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("image too large"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "d.png"));
+    fs::remove_all(dir);
+}
+
+// Class 4: a sweep named '..' or a plot named '../x' or '/tmp/x' would write outside the output
+// folder; names are one path component, checked in the loader.
+TEST(HostileInput, SweepAndPlotNamesAreOnePathComponent) {
+    const fs::path dir = scratch_dir("names");
+    fs::create_directories(dir / "work");
+    write_text(dir / "work" / "s.yaml", "name: s\ntime: {end_s: 0.002}\n");
+    const std::string runs = "scene: s.yaml\nruns:\n  - label: a\n";
+    const struct {
+        std::string yaml, message;
+    } cases[] = {
+        {"name: ..\n" + runs, "w.sweep.yaml:1:name: '..' is not a valid output folder name"},
+        {"name: a/b\n" + runs, "w.sweep.yaml:1:name: 'a/b' is not a valid output folder name"},
+        {"name: ok\n" + runs + "plots:\n  - kind: overlay\n    name: ../x\n    y: eps_T\n",
+         "w.sweep.yaml:7:plots.0.name: '../x' is not a valid file name; valid: 1-100 characters"},
+        {"name: ok\n" + runs + "plots:\n  - kind: overlay\n    name: /tmp/x\n    y: eps_T\n",
+         "w.sweep.yaml:7:plots.0.name: '/tmp/x' is not a valid file name"},
+        {"name: " + std::string(101, 'a') + "\n" + runs, "w.sweep.yaml:1:name: '"},
+        {"name: ok\n" + runs + "---\nname: second\n", "w.sweep.yaml:6:(document): a second YAML document"},
+    };
+    for (const auto& c : cases) {
+        write_text(dir / "work" / "w.sweep.yaml", c.yaml);
+        for (const char* cmd : {"sweep w.sweep.yaml --out out", "validate w.sweep.yaml"}) {
+            const CommandResult r = run_opendraw(dir / "work", cmd);
+            EXPECT_EQ(r.exit_code, 2) << c.yaml << "\n" << r.output;
+            EXPECT_NE(r.output.find(c.message), std::string::npos) << c.yaml << "\n" << r.output;
+        }
+        // Nothing but the inputs, in the folder or beside it.
+        int entries = 0;
+        for (const auto& e : fs::directory_iterator(dir / "work")) entries += e.is_regular_file() ? 1 : 100;
+        EXPECT_EQ(entries, 2) << c.yaml;
+        EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << c.yaml;
+    }
+    fs::remove_all(dir);
+}
