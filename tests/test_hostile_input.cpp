@@ -5,7 +5,10 @@
 #include <sys/stat.h>
 #include <zlib.h>
 
+#include <unistd.h>
+
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -153,5 +156,32 @@ TEST(HostileInput, SweepAndPlotNamesAreOnePathComponent) {
         EXPECT_EQ(entries, 2) << c.yaml;
         EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << c.yaml;
     }
+    fs::remove_all(dir);
+}
+
+// Class 5: two runs into one folder. The first owns it while it writes; the second exits 2
+// naming the holder and touches nothing, so the folder holds one run's files.
+TEST(HostileInput, SecondRunIntoABusyFolderIsRefused) {
+    const fs::path dir = scratch_dir("busy");
+    write_text(dir / "s.yaml", "name: s\ntime: {end_s: 1.5, sample_interval_s: 1.0e-3}\nnumerics: {integrator: richardson_euler}\n");
+    const std::string first = "cd '" + dir.string() + "' && '" OPENDRAW_BIN "' run s.yaml --out o --quiet > first.log 2>&1 &";
+    ASSERT_EQ(std::system(first.c_str()), 0);
+    for (int i = 0; i < 400 && !fs::exists(dir / "o" / ".opendraw.lock"); ++i) ::usleep(10000);
+    ASSERT_TRUE(fs::exists(dir / "o" / ".opendraw.lock")) << "the first run did not start";
+    for (const char* cmd : {"run s.yaml --out o --quiet", "run s.yaml --out o --set time.end_s=0.01 --quiet"}) {
+        const CommandResult second = run_opendraw(dir, cmd, 30);
+        EXPECT_EQ(second.exit_code, 2) << second.output;
+        EXPECT_NE(second.output.find("o: in use by pid "), std::string::npos) << second.output;
+        EXPECT_NE(second.output.find("opendraw run s.yaml"), std::string::npos) << second.output;
+    }
+    for (int i = 0; i < 6000 && fs::exists(dir / "o" / ".opendraw.lock"); ++i) ::usleep(10000);
+    EXPECT_FALSE(fs::exists(dir / "o" / ".opendraw.lock")) << "the lock outlived its run";
+    // The first run's own files: the summary's end time is the last row's.
+    const std::string summary = read_text(dir / "o" / "summary.json");
+    EXPECT_NE(summary.find("\"t_end_s\": 1.5"), std::string::npos) << summary;
+    const std::string ts = read_text(dir / "o" / "timeseries.csv");
+    EXPECT_NE(ts.rfind("\n1.5"), std::string::npos) << ts.substr(ts.size() > 300 ? ts.size() - 300 : 0);
+    // Free again: a new run takes the folder.
+    EXPECT_EQ(run_opendraw(dir, "run s.yaml --out o --set time.end_s=0.01 --quiet", 30).exit_code, 0);
     fs::remove_all(dir);
 }

@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "app/image_outputs.hpp"
 #include "app/sweep.hpp"
 #include "experiments/buckling.hpp"
 #include "observe/atomic_file.hpp"
+#include "observe/folder_lock.hpp"
 #include "observe/summary.hpp"
 #include "observe/writers.hpp"
 #include "scene/loader.hpp"
@@ -145,6 +147,13 @@ int run_command(const CliArgs& args) {
         return 2;
     }
     fs::create_directories(dir);
+    std::optional<FolderLock> lock;
+    try {
+        lock.emplace(dir, FolderLock::Mode::exclusive, this_process_text("opendraw run " + args.scene_path));
+    } catch (const FolderBusy& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+        return 2;
+    }
     if (fs::exists(dir / "summary.json"))
         say(args.quiet, "note: " + dir.string() + " holds a previous run; its files are replaced as this run completes");
     if (scene.experiment == Experiment::buckling) return run_buckling(scene, dir, args.quiet);

@@ -1,5 +1,7 @@
 #include "app/sweep.hpp"
 
+#include "observe/folder_lock.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -64,6 +67,19 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
         std::fprintf(stderr, "%s: --out: exists and is not a directory\n", dir.c_str());
         return 2;
     }
+    // The sweep's folder: shards share it, anything else owns it (FolderLock).
+    std::optional<FolderLock> lock;
+    const auto take_lock = [&](FolderLock::Mode mode) {
+        fs::create_directories(dir);
+        try {
+            lock.emplace(dir, mode, this_process_text("opendraw sweep " + args.scene_path));
+            return true;
+        } catch (const FolderBusy& e) {
+            std::fprintf(stderr, "%s\n", e.what());
+            return false;
+        }
+    };
+    if ((args.plots_only || args.merge) && fs::exists(dir) && !take_lock(FolderLock::Mode::exclusive)) return 2;
     if (args.plots_only) {
         if (!fs::exists(dir / "table.csv")) {
             std::fprintf(stderr, "%s: missing; --plots-only needs a finished sweep (or merge)\n", (dir / "table.csv").c_str());
@@ -86,7 +102,7 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
     std::vector<const SweepRun*> mine;
     for (const SweepRun& run : sweep.runs)
         if (args.shard_count == 0 || run.index % args.shard_count == args.shard_index) mine.push_back(&run);
-    fs::create_directories(dir);
+    if (!take_lock(args.shard_count > 0 ? FolderLock::Mode::shared : FolderLock::Mode::exclusive)) return 2;
     if (fs::exists(dir / "table.csv") && args.shard_count == 0)
         say(args.quiet, "note: " + dir.string() + " holds a previous sweep; its files are replaced as this one completes");
 
@@ -107,6 +123,8 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
                 scene.name = sweep.name + "/" + sweep_run_dir(sweep, "", run.index).filename().string();
                 const fs::path run_dir = sweep_run_dir(sweep, dir, run.index);
                 fs::create_directories(run_dir);
+                const FolderLock run_lock(run_dir, FolderLock::Mode::exclusive,
+                                          this_process_text("opendraw sweep " + args.scene_path));
                 RunStatsObserver stats;
                 SceneRunOptions opts;
                 opts.quiet = true;
@@ -124,6 +142,9 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
                               r.result.t_end_s, r.result.final_state.eps_T, r.result.final_state.phi1_deg);
                 out.message = line;
                 if (r.exit_code == 3) out.message += ": " + r.result.message;
+            } catch (const FolderBusy& e) {  // the same run in another process (the same shard twice)
+                out.exit_code = 2;
+                out.message = "run " + std::to_string(run.index) + " (" + run.label + "): " + e.what();
             } catch (const std::exception& e) {
                 out.exit_code = 1;
                 out.message = "run " + std::to_string(run.index) + " (" + run.label + "): " + e.what();
@@ -149,13 +170,13 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
     int code = 0;
     for (const Outcome& o : outcomes) {
         if (o.exit_code == 130) code = 130;
-        else if (o.exit_code == 1 && code != 130) code = 1;
+        else if ((o.exit_code == 1 || o.exit_code == 2) && code != 130) code = o.exit_code;
         else if (o.exit_code == 3 && code == 0) code = 3;
-        if (o.exit_code == 1 || o.exit_code == 3) std::fprintf(stderr, "%s\n", o.message.c_str());
+        if (o.exit_code == 1 || o.exit_code == 2 || o.exit_code == 3) std::fprintf(stderr, "%s\n", o.message.c_str());
     }
-    if (code == 130 || code == 1) {
+    if (code == 130 || code == 1 || code == 2) {
         std::fprintf(stderr, "sweep %s: %s; no table written (finished runs stay in %s)\n", sweep.name.c_str(),
-                     code == 130 ? "interrupted" : "a run failed", (dir / "runs").c_str());
+                     code == 130 ? "interrupted" : code == 2 ? "a run's folder is in use" : "a run failed", (dir / "runs").c_str());
         return code;
     }
     std::string table = sweep_table_header(sweep);
