@@ -2,11 +2,14 @@
 // without bound, or wrote outside its folder before the fix; now it ends within seconds with the
 // documented exit code (0, 2 or 3) and writes nothing where it must not.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <zlib.h>
 
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -184,4 +187,37 @@ TEST(HostileInput, SecondRunIntoABusyFolderIsRefused) {
     // Free again: a new run takes the folder.
     EXPECT_EQ(run_opendraw(dir, "run s.yaml --out o --set time.end_s=0.01 --quiet", 30).exit_code, 0);
     fs::remove_all(dir);
+}
+
+// Class 7: SIGTERM (what a batch system sends first) and SIGHUP stop a run as SIGINT does: exit
+// 128 + the signal, the previous complete files untouched, the rows so far only in .partial,
+// no summary.json, and the folder free again.
+TEST(HostileInput, TermAndHupStopARunLikeInt) {
+    for (const int sig : {SIGTERM, SIGHUP, SIGINT}) {
+        const fs::path dir = scratch_dir("signal");
+        write_text(dir / "s.yaml", "name: s\ntime: {end_s: 20, sample_interval_s: 1.0e-3}\nnumerics: {integrator: richardson_euler}\n");
+        fs::create_directories(dir / "out");
+        write_text(dir / "out" / "timeseries.csv", "the previous, complete rows\n");
+        const pid_t pid = fork();
+        if (pid == 0) {
+            if (chdir(dir.c_str()) != 0) _exit(127);
+            const int devnull = open("/dev/null", O_WRONLY);
+            dup2(devnull, 1), dup2(devnull, 2);
+            execl(OPENDRAW_BIN, OPENDRAW_BIN, "run", "s.yaml", "--out", "out", "--no-render", static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        const fs::path partial = dir / "out" / "timeseries.csv.partial";
+        for (int i = 0; i < 400 && !(fs::exists(partial) && fs::file_size(partial) > 2000); ++i) ::usleep(20000);
+        ASSERT_TRUE(fs::exists(partial)) << "the run never started";
+        kill(pid, sig);
+        int status = 0;
+        waitpid(pid, &status, 0);
+        ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal " << sig << " instead of stopping";
+        EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+        EXPECT_EQ(read_text(dir / "out" / "timeseries.csv"), "the previous, complete rows\n");
+        EXPECT_TRUE(fs::exists(partial));
+        EXPECT_FALSE(fs::exists(dir / "out" / "summary.json"));
+        EXPECT_FALSE(fs::exists(dir / "out" / ".opendraw.lock"));
+        fs::remove_all(dir);
+    }
 }

@@ -27,8 +27,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-volatile std::sig_atomic_t g_interrupted = 0;
-void on_sigint(int) { g_interrupted = 1; }
+volatile std::sig_atomic_t g_interrupted = 0;  // the signal's number, 0 while none came
+void on_interrupt(int signal) { g_interrupted = signal; }
+constexpr int kInterruptSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+const char* signal_name(int signal) { return signal == SIGTERM ? "SIGTERM" : signal == SIGHUP ? "SIGHUP" : "SIGINT"; }
 
 void say(bool quiet, const std::string& line) {
     if (!quiet) std::fprintf(stdout, "%s\n", line.c_str());
@@ -54,8 +57,14 @@ int run_buckling(const Scene& scene, const fs::path& dir, bool quiet) {
 
 }  // namespace
 
-SigintScope::SigintScope() { std::signal(SIGINT, on_sigint); }
-SigintScope::~SigintScope() { std::signal(SIGINT, SIG_DFL); }
+InterruptScope::InterruptScope() {
+    for (int signal : kInterruptSignals) std::signal(signal, on_interrupt);
+}
+InterruptScope::~InterruptScope() {
+    for (int signal : kInterruptSignals) std::signal(signal, SIG_DFL);
+}
+
+int interrupted_exit_code() { return 128 + (g_interrupted ? static_cast<int>(g_interrupted) : SIGINT); }
 
 SceneRun run_open_draw(const Scene& scene, const fs::path& dir, const SceneRunOptions& run_opts) {
     const bool quiet = run_opts.quiet, render = run_opts.render;
@@ -63,7 +72,7 @@ SceneRun run_open_draw(const Scene& scene, const fs::path& dir, const SceneRunOp
     ProfileWriter profiles(dir);
     RunOptions opts;
     opts.progress = run_opts.progress && !quiet && isatty(fileno(stderr));
-    opts.cancel = &g_interrupted;  // set only inside a SigintScope
+    opts.cancel = &g_interrupted;  // set only inside an InterruptScope
     opts.images = render && scene.outputs.any_image();
     // No picture asked for (or --no-render): no GL context, no renderer, no encoder.
     std::unique_ptr<ImageOutputs> images;
@@ -75,10 +84,10 @@ SceneRun run_open_draw(const Scene& scene, const fs::path& dir, const SceneRunOp
     if (r.status == "interrupted") {
         if (images) images->abandon();
         if (run_opts.report_failure)
-            std::fprintf(stderr, "interrupted at t = %.6g s; the rows so far are in %s (no summary.json written)%s\n",
-                         r.t_end_s, (dir / "timeseries.csv.partial").c_str(),
+            std::fprintf(stderr, "interrupted by %s at t = %.6g s; the rows so far are in %s (no summary.json written)%s\n",
+                         signal_name(g_interrupted), r.t_end_s, (dir / "timeseries.csv.partial").c_str(),
                          fs::exists(dir / "movie.incomplete.mp4") ? "; frames so far in movie.incomplete.mp4" : "");
-        return {130, r};
+        return {interrupted_exit_code(), r};
     }
     if (images) {
         if (r.status == "diverged") images->abandon();
@@ -157,7 +166,7 @@ int run_command(const CliArgs& args) {
     if (fs::exists(dir / "summary.json"))
         say(args.quiet, "note: " + dir.string() + " holds a previous run; its files are replaced as this run completes");
     if (scene.experiment == Experiment::buckling) return run_buckling(scene, dir, args.quiet);
-    const SigintScope sigint;
+    const InterruptScope interrupts;
     SceneRunOptions opts;
     opts.quiet = args.quiet;
     opts.render = !args.no_render;

@@ -26,15 +26,22 @@ struct SceneRun {
 };
 
 // One open-draw run into `dir` (which exists): timeseries, profiles, pictures, summary.json.
-// Stops with status "interrupted" on SIGINT while a SigintScope is alive.
+// Stops with status "interrupted" on SIGINT, SIGTERM or SIGHUP while an InterruptScope is alive
+// (exit code 128 + the signal's number).
 SceneRun run_open_draw(const Scene& scene, const std::filesystem::path& dir, const SceneRunOptions& opts);
 
-// Catches SIGINT for the lifetime of a command, then restores the default action.
-struct SigintScope {
-    SigintScope();
-    ~SigintScope();
-    SigintScope(const SigintScope&) = delete;
-    SigintScope& operator=(const SigintScope&) = delete;
+// Catches SIGINT, SIGTERM and SIGHUP for the lifetime of a command (a batch system sends SIGTERM
+// first), then restores the default actions.
+struct InterruptScope {
+    InterruptScope();
+    ~InterruptScope();
+    InterruptScope(const InterruptScope&) = delete;
+    InterruptScope& operator=(const InterruptScope&) = delete;
 };
+
+// 128 + the number of the signal that interrupted the command (130 for SIGINT, 143 for SIGTERM,
+// 129 for SIGHUP), the shells' convention.
+int interrupted_exit_code();
+inline bool is_interrupted_exit_code(int code) { return code > 128; }
 
 }  // namespace opendraw

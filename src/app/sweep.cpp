@@ -112,7 +112,7 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
     std::mutex print;
     const bool tty = !args.quiet && isatty(fileno(stderr));
     const auto t0 = std::chrono::steady_clock::now();
-    const SigintScope sigint;
+    const InterruptScope interrupts;
 
     const auto worker = [&] {
         for (std::size_t k; (k = next++) < mine.size();) {
@@ -134,7 +134,7 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
                 opts.observers = {&stats};
                 const SceneRun r = run_open_draw(scene, run_dir, opts);
                 out.exit_code = r.exit_code;
-                if (r.exit_code != 130) out.row = sweep_table_row(sweep, run, r.result, stats.stats());
+                if (!is_interrupted_exit_code(r.exit_code)) out.row = sweep_table_row(sweep, run, r.result, stats.stats());
                 char line[400];
                 const std::string who = run.member >= 0 ? " member " + std::to_string(run.member) : "";
                 std::snprintf(line, sizeof line, "run %d (%s%s): %s (verdict %s) at t = %.4g s, eps_T = %.5f, phi1 = %.2f deg",
@@ -169,14 +169,14 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
 
     int code = 0;
     for (const Outcome& o : outcomes) {
-        if (o.exit_code == 130) code = 130;
-        else if ((o.exit_code == 1 || o.exit_code == 2) && code != 130) code = o.exit_code;
+        if (is_interrupted_exit_code(o.exit_code)) code = o.exit_code;
+        else if ((o.exit_code == 1 || o.exit_code == 2) && !is_interrupted_exit_code(code)) code = o.exit_code;
         else if (o.exit_code == 3 && code == 0) code = 3;
         if (o.exit_code == 1 || o.exit_code == 2 || o.exit_code == 3) std::fprintf(stderr, "%s\n", o.message.c_str());
     }
-    if (code == 130 || code == 1 || code == 2) {
+    if (is_interrupted_exit_code(code) || code == 1 || code == 2) {
         std::fprintf(stderr, "sweep %s: %s; no table written (finished runs stay in %s)\n", sweep.name.c_str(),
-                     code == 130 ? "interrupted" : code == 2 ? "a run's folder is in use" : "a run failed", (dir / "runs").c_str());
+                     is_interrupted_exit_code(code) ? "interrupted" : code == 2 ? "a run's folder is in use" : "a run failed", (dir / "runs").c_str());
         return code;
     }
     std::string table = sweep_table_header(sweep);
