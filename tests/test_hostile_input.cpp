@@ -221,3 +221,46 @@ TEST(HostileInput, TermAndHupStopARunLikeInt) {
         fs::remove_all(dir);
     }
 }
+
+// Class 6: error lines keep their promise: one printable line, file:line:key (a key the file does
+// not set says "(default)" where the line would be), and a "; valid:" part, for every exit 2.
+TEST(HostileInput, ErrorLinesArePrintableAndEndInTheValidRange) {
+    const fs::path dir = scratch_dir("lines");
+    write_text(dir / "s.yaml", "name: s\ntime: {end_s: 0.002}\n");
+    write_text(dir / "w.sweep.yaml", "name: w\nscene: s.yaml\nruns:\n  - label: a\n");
+    write_text(dir / "empty.yaml", "");
+    write_text(dir / "comments.yaml", "# nothing here\n");
+    write_text(dir / "null.yaml", "null\n");
+    write_text(dir / "nul.yaml", "name: \"a\\0b\"\n");  // YAML's escape: a NUL byte in the name
+    write_text(dir / "esc.yaml", "web: {density_kg_per_m3: \"1\x1b[31m\"}\n");
+    write_text(dir / "near.yaml", "machin: {draw: 0.03}\n");
+    write_text(dir / "defaulted.yaml", "time: {end_s: 1.0e-4}\n");
+    const struct {
+        std::string args, message;
+    } cases[] = {
+        {"run s.yaml --out ''", "--out '': valid: a folder path"},
+        {"sweep w.sweep.yaml --shard ' 0/2'", "--shard I ' 0': valid: an integer in [0, 1]"},
+        {"sweep w.sweep.yaml --shard '+1/2'", "--shard I '+1': valid: an integer in [0, 1]"},
+        {"sweep w.sweep.yaml --shard '0/2 '", "--shard N '2 ': valid: an integer in [1, 100000]"},
+        {"sweep w.sweep.yaml --jobs 0x2", "--jobs '0x2': valid: an integer in [1, 4096]"},
+        {"run empty.yaml", "empty.yaml: empty scene (no keys); valid: a map of scene keys, or {} for every default"},
+        {"run comments.yaml", "comments.yaml: empty scene (no keys); valid:"},
+        {"run null.yaml", "null.yaml: empty scene (no keys); valid:"},
+        {"run nul.yaml", "nul.yaml:1:name: 'a\\x00b' is not a valid output folder name; valid:"},
+        {"run esc.yaml", "esc.yaml:1:web.density_kg_per_m3: must be a finite number > 0 (got quoted string '1\\x1b[31m')"},
+        {"run near.yaml", "near.yaml:1:machin: unknown key; did you mean 'machine'; valid: name, "},
+        {"run defaulted.yaml", "defaulted.yaml:time.sample_interval_s (default): must not exceed time.end_s"},
+    };
+    for (const auto& c : cases) {
+        const bool has_out = c.args.find("--out") != std::string::npos;
+        const CommandResult r = run_opendraw(dir, c.args + (has_out ? "" : " --out o"), 20);
+        EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.output;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+        // The first line is the error: printable, with its valid part.
+        const std::string first = r.output.substr(0, r.output.find('\n'));
+        EXPECT_NE(first.find("valid: "), std::string::npos) << first;
+        for (const char ch : first) EXPECT_TRUE(static_cast<unsigned char>(ch) >= 0x20 && ch != 0x7f) << c.args;
+        EXPECT_FALSE(fs::exists(dir / "o")) << c.args;
+    }
+    fs::remove_all(dir);
+}

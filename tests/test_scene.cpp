@@ -111,17 +111,20 @@ void expect_defaults(const Scene& s) {
 
 // ---- defaults and conversions
 
-TEST_F(SceneLoader, EmptyFileGivesDefaultsAndFileStemName) {
-    const Scene s = load_scene(write("", "steady_state.yaml"));
+TEST_F(SceneLoader, EmptyMapGivesDefaultsAndFileStemName) {
+    const Scene s = load_scene(write("{}\n", "steady_state.yaml"));
     expect_defaults(s);
     EXPECT_EQ(s.name, "steady_state");
     EXPECT_EQ(s.source_file, path_);
+    expect_defaults(load("machine:\n  # speed_m_per_min: 1400\n"));
 }
 
-TEST_F(SceneLoader, EmptyMapAndCommentOnlyFilesGiveDefaults) {
-    expect_defaults(load("{}\n"));
-    expect_defaults(load("# nothing set\n"));
-    expect_defaults(load("machine:\n  # speed_m_per_min: 1400\n"));
+// An empty file, one of comments only, or null is refused (more likely a wrong file than a wish
+// for every default, which `{}` says); so is a second document, which would be ignored.
+TEST_F(SceneLoader, EmptyFileNullAndSecondDocumentAreRefused) {
+    for (const char* text : {"", "# nothing set\n", "null\n", "~\n"})
+        expect_error(text, "", {"empty scene (no keys); valid: a map of scene keys, or {} for every default"});
+    expect_error("name: a\n---\nname: b\n", "3:(document): ", {"a second YAML document; valid: one document per file"});
 }
 
 TEST_F(SceneLoader, ConvertsUnits) {
@@ -246,7 +249,7 @@ TEST_F(SceneLoader, OverridesReplaceFileValues) {
 }
 
 TEST_F(SceneLoader, OverridesCreateAbsentSections) {
-    const Scene s = load("", {"buckling.compression=0.3", "forces.air_gust.shape=linear", "forces.air_gust.ramp_s=0.1",
+    const Scene s = load("{}\n", {"buckling.compression=0.3", "forces.air_gust.shape=linear", "forces.air_gust.ramp_s=0.1",
                               "outputs.profiles_at_s=[0.5, 0.25]"});
     EXPECT_EQ(s.buckling.compression, 0.3);
     EXPECT_EQ(s.forces.air_gust.shape, RampShape::linear);
@@ -290,12 +293,16 @@ TEST_F(SceneLoader, UnknownKeySuggestsClosestSibling) {
         load_scene(path_);
         ADD_FAILURE() << "no SceneError";
     } catch (const SceneError& e) {
-        EXPECT_EQ(std::string(e.what()),
-                  path_ + ":2:machine.sped_m_per_min: unknown key; did you mean 'speed_m_per_min'?");
+        // The near miss first, then every valid key of that level (the line's promised "; valid:").
+        const std::string message = e.what();
+        EXPECT_EQ(message.rfind(path_ + ":2:machine.sped_m_per_min: unknown key; did you mean 'speed_m_per_min'; valid: ", 0),
+                  0u)
+            << message;
+        EXPECT_NE(message.find("speed_m_per_min, "), std::string::npos) << message;
     }
     expect_error("forces:\n  air_gust:\n    sped_m_per_s: 1\n", "3:forces.air_gust.sped_m_per_s: ",
-                 {"did you mean 'speed_m_per_s'?"});
-    expect_error("geometri: {}\n", "1:geometri: ", {"did you mean 'geometry'?"});
+                 {"did you mean 'speed_m_per_s'; valid: "});
+    expect_error("geometri: {}\n", "1:geometri: ", {"did you mean 'geometry'; valid: "});
 }
 
 TEST_F(SceneLoader, UnknownKeyFarFromAllListsValidKeys) {
@@ -305,10 +312,10 @@ TEST_F(SceneLoader, UnknownKeyFarFromAllListsValidKeys) {
 
 TEST_F(SceneLoader, UnknownEnumValueSuggestsClosest) {
     expect_error("forces:\n  air_gust: {shape: exponentail}\n", "2:forces.air_gust.shape: ",
-                 {"unknown value 'exponentail'; did you mean 'exponential'?"});
+                 {"unknown value 'exponentail'; did you mean 'exponential'; valid: "});
     expect_error("experiment: tensile\n", "1:experiment: ", {"valid: open_draw | buckling"});
     expect_error("perturbations:\n  - {quantity: grammar, duration_s: 1, factor: 2}\n", "2:perturbations.0.quantity: ",
-                 {"did you mean 'grammage'?"});
+                 {"did you mean 'grammage'; valid: "});
 }
 
 TEST_F(SceneLoader, WrongTypeNamesTheExpectedType) {
@@ -391,7 +398,7 @@ TEST_F(SceneLoader, CentreDistanceMustExceedRadii) {
     expect_error("geometry:\n  center_distance_m: 1.3\n  roll1_radius_m: 0.65\n", "2:geometry.center_distance_m: ",
                  {"L must exceed r1 + r2 = 1.325 m", "valid: > 1.325 m"});
     // L from the defaults: no line to point at.
-    expect_error("geometry: {roll1_radius_m: 1}\n", "geometry.center_distance_m: ",
+    expect_error("geometry: {roll1_radius_m: 1}\n", "geometry.center_distance_m (default): ",
                  {"L must exceed r1 + r2 = 1.675 m", "(got 1.38 m)"});
 }
 
@@ -429,30 +436,30 @@ TEST_F(SceneLoader, PerturbationRules) {
                  {"valid: > -1"});
     expect_error("machine: {draw: -0.5}\nperturbations:\n  - {quantity: draw, duration_s: 1, factor: 3}\n",
                  "3:perturbations.0.factor: ", {"valid: (0, 2)"});
-    expect_error("forces: {air_gust: {shape: linear}}\n", "forces.air_gust.ramp_s: ", {"valid: > 0 s"});
+    expect_error("forces: {air_gust: {shape: linear}}\n", "forces.air_gust.ramp_s (default): ", {"valid: > 0 s"});
 }
 
 TEST_F(SceneLoader, OverriddenValuesAreCheckedAndLocatedAsSet) {
     expect_error("machine: {speed_m_per_min: 1400}\n", "--set:machine.speed_m_per_min: ", {"valid: > 0 m/min"},
                  {"machine.speed_m_per_min=-5"});
-    expect_error("", "--set:geometry.center_distance_m: ", {"L must exceed"}, {"geometry.center_distance_m=1"});
+    expect_error("{}\n", "--set:geometry.center_distance_m: ", {"L must exceed"}, {"geometry.center_distance_m=1"});
 }
 
 TEST_F(SceneLoader, UnknownSetPath) {
-    expect_error("machine: {draw: 0.03}\n", "--set:machine.sped_m_per_min: ", {"did you mean 'speed_m_per_min'?"},
+    expect_error("machine: {draw: 0.03}\n", "--set:machine.sped_m_per_min: ", {"did you mean 'speed_m_per_min'; valid: "},
                  {"machine.sped_m_per_min=1600"});
-    expect_error("", "--set:machin: ", {"did you mean 'machine'?"}, {"machin.draw=0.1"});
+    expect_error("{}\n", "--set:machin: ", {"did you mean 'machine'; valid: "}, {"machin.draw=0.1"});
     expect_error("perturbations:\n  - {quantity: draw, duration_s: 1, factor: 2}\n", "--set:perturbations.1: ",
                  {"valid: indices 0..0"}, {"perturbations.1.factor=0.8"});
-    expect_error("", "--set:perturbations.0: ", {"no such entry"}, {"perturbations.0.factor=0.8"});
-    expect_error("", "--set:machine.draw.x: ", {"machine.draw is a single value"},
+    expect_error("{}\n", "--set:perturbations.0: ", {"no such entry"}, {"perturbations.0.factor=0.8"});
+    expect_error("{}\n", "--set:machine.draw.x: ", {"machine.draw is a single value"},
                  {"machine.draw=0.1", "machine.draw.x=1"});
 }
 
 TEST_F(SceneLoader, SetWithoutEquals) {
-    expect_error("", "--set:machine.speed_m_per_min: ", {"expected KEY=VALUE", "machine.speed_m_per_min=1600"},
+    expect_error("{}\n", "--set:machine.speed_m_per_min: ", {"expected KEY=VALUE", "machine.speed_m_per_min=1600"},
                  {"machine.speed_m_per_min"});
-    expect_error("", "--set:machine..draw: ", {"empty key segment"}, {"machine..draw=1"});
+    expect_error("{}\n", "--set:machine..draw: ", {"empty key segment"}, {"machine..draw=1"});
 }
 
 }  // namespace

@@ -76,7 +76,7 @@ TEST(Sweep, BadInputNamesFileLineAndKey) {
     const std::string bad = sweep_error(
         "scene: tiny.yaml\nruns:\n  - label: ok\n    set: {machine.draw: 0.03}\n  - label: bad\n    set: {machine.drow: 0.03}\n");
     EXPECT_NE(bad.find("s.sweep.yaml:5:runs.1: run 1 (bad) does not load:"), std::string::npos) << bad;
-    EXPECT_NE(bad.find("did you mean 'draw'?"), std::string::npos) << bad;
+    EXPECT_NE(bad.find("did you mean 'draw'; valid: "), std::string::npos) << bad;
     const std::string range = sweep_error("scene: tiny.yaml\ngrid:\n  machine.speed_m_per_min: [1400, -5]\n");
     EXPECT_NE(range.find("run 1 (speed_m_per_min = -5) does not load"), std::string::npos) << range;
     EXPECT_NE(range.find("valid: > 0 m/min"), std::string::npos) << range;

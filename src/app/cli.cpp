@@ -1,5 +1,6 @@
 #include "app/cli.hpp"
 
+#include <algorithm>
 #include <exception>
 
 namespace opendraw {
@@ -15,14 +16,11 @@ const char* const kUsage =
 namespace {
 
 int parse_count(const std::string& flag, const std::string& text, int lo, int hi) {
-    std::size_t used = 0;
-    int v = 0;
-    try {
-        v = std::stoi(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != text.size() || text.empty() || v < lo || v > hi)
+    // Digits only: stoi would take " 0", "+1" and "0x" prefixes the user did not mean.
+    const bool digits = !text.empty() && text.size() <= 9 &&
+                        std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+    const int v = digits ? std::stoi(text) : -1;
+    if (!digits || v < lo || v > hi)
         throw CliError(flag + " '" + text + "': valid: an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
 }
@@ -66,6 +64,7 @@ CliArgs parse_cli(int argc, const char* const* argv) {
         else throw CliError("unexpected argument '" + arg + "'");
     }
     if (a.scene_path.empty()) throw CliError(sweep ? "missing SWEEP.yaml" : "missing SCENE.yaml");
+    if (a.out_dir && a.out_dir->empty()) throw CliError("--out '': valid: a folder path");
     if (sweep && a.no_render) throw CliError("sweep runs draw no pictures unless --render is given; --no-render is not needed");
     if (a.merge && (a.shard_count > 0 || a.jobs)) throw CliError("--merge combines finished shards; it takes no --shard or --jobs");
     if (a.plots_only && (a.merge || a.shard_count > 0 || a.jobs))

@@ -26,6 +26,23 @@ struct Fd {
 
 }  // namespace
 
+std::string escape_control_bytes(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (const char c : text) {
+        const auto b = static_cast<unsigned char>(c);
+        if (b >= 0x20 && b != 0x7f) {
+            out += c;
+        } else {
+            static constexpr char kHex[] = "0123456789abcdef";
+            out += "\\x";
+            out += kHex[b >> 4];
+            out += kHex[b & 15];
+        }
+    }
+    return out;
+}
+
 std::string read_input_file(const std::string& path, const std::string& what, std::size_t max_bytes) {
     // Opened without blocking (a FIFO would wait for a writer), then checked on the open file, so
     // that what was checked is what is read.

@@ -259,8 +259,9 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string_vi
             best_distance = d;
         }
     }
+    // The list always follows, so that every error line ends in "; valid: ...".
     if (best_distance <= std::max<std::size_t>(2, word.size() / 3))
-        return "did you mean '" + std::string(best) + "'?";
+        return "did you mean '" + std::string(best) + "'; valid: " + join(valid, separator);
     return "valid: " + join(valid, separator);
 }
 
@@ -343,7 +344,8 @@ void Loader::fail(const Where& where, const std::string& key, const std::string&
     std::string message = file_ + ":";
     if (where.kind == Where::file) message += std::to_string(where.line) + ":";
     if (where.kind == Where::set_option) message += "--set:";
-    message += key + ": " + text;
+    // A key the file does not set has no line: its default is what failed a cross-check.
+    message += key + (where.kind == Where::defaults && key.find('.') != std::string::npos ? " (default)" : "") + ": " + text;
     // Keys and values may hold line breaks; the message must stay one line.
     std::replace_if(message.begin(), message.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
     throw SceneError(message);
@@ -374,8 +376,10 @@ YAML::Node Loader::parse_file() const {
     }
     if (documents.size() > 1)
         fail(locate("", documents[1].Mark()), "(document)", "a second YAML document; valid: one document per file");
-    // An empty file (or only comments) is an empty scene; overrides need a map to go into.
-    if (documents.empty() || documents.front().IsNull()) return YAML::Node(YAML::NodeType::Map);
+    // An empty file (or only comments, or null) is more likely a mistake than a wish for every
+    // default; `{}` says that explicitly.
+    if (documents.empty() || documents.front().IsNull())
+        throw SceneError(file_ + ": empty scene (no keys); valid: a map of scene keys, or {} for every default");
     return documents.front();
 }
 

@@ -24,8 +24,12 @@ inline constexpr std::size_t kMaxNameLength = 100;
 inline constexpr std::string_view kNameRule = "1-100 characters of [A-Za-z0-9_.-], not '.' or '..'";
 bool is_valid_name(const std::string& name);
 
+// Control bytes of the input (a NUL, a newline, an escape) are printed as \xNN, so that a
+// message stays one printable line and is not cut short.
+std::string escape_control_bytes(const std::string& text);
+
 struct SceneError : std::runtime_error {
-    using std::runtime_error::runtime_error;
+    explicit SceneError(const std::string& message) : std::runtime_error(escape_control_bytes(message)) {}
 };
 
 // Loads `path`, applies the `--set` overrides (each "dotted.key=value", in order), fills in the
