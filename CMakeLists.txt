@@ -36,6 +36,19 @@ if(OPENDRAW_NATIVE)
   endif()
 endif()
 
+# Sanitizer and fuzz builds (scripts/fuzz.sh, scripts/sanitize.sh; off in the normal build).
+# OPENDRAW_SANITIZE instruments everything with ASan and UBSan; OPENDRAW_FUZZ adds the libFuzzer
+# targets of fuzz/ (clang only) and implies it.
+option(OPENDRAW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OPENDRAW_FUZZ "Build the libFuzzer targets of fuzz/ (clang)" OFF)
+if(OPENDRAW_SANITIZE OR OPENDRAW_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(OPENDRAW_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Everything but main() goes into one library that the tool, the tests and the benchmarks share.
 file(GLOB_RECURSE OPENDRAW_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER OPENDRAW_SOURCES EXCLUDE REGEX ".*/src/app/main\\.cpp$")
@@ -127,3 +140,12 @@ if(OPENDRAW_PEERS)
                         ${SUNDIALS_SUNMATRIXBAND} ${SUNDIALS_SUNLINSOLBAND})
 endif()
 add_custom_target(bench DEPENDS ${OPENDRAW_BENCHES})
+
+if(OPENDRAW_FUZZ)
+  foreach(target scene_loader sweep_loader set_parser png_reader)
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE opendraw_core)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    target_compile_definitions(fuzz_${target} PRIVATE OPENDRAW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  endforeach()
+endif()

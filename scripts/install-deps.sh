@@ -10,6 +10,10 @@ packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libyaml-cpp
 if [ "${1:-}" = "--bench" ]; then
   packages+=(libboost-dev libsundials-dev)
 fi
+# `--fuzz` adds clang and its libFuzzer and sanitizer runtimes (scripts/fuzz.sh, scripts/sanitize.sh).
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -144,7 +144,7 @@ TEST(HostileInput, SweepAndPlotNamesAreOnePathComponent) {
         {"name: ok\n" + runs + "plots:\n  - kind: overlay\n    name: /tmp/x\n    y: eps_T\n",
          "w.sweep.yaml:7:plots.0.name: '/tmp/x' is not a valid file name"},
         {"name: " + std::string(101, 'a') + "\n" + runs, "w.sweep.yaml:1:name: '"},
-        {"name: ok\n" + runs + "---\nname: second\n", "w.sweep.yaml:6:(document): a second YAML document"},
+        {"name: ok\n" + runs + "---\nname: second\n", "w.sweep.yaml:5:(document): a second YAML document"},
     };
     for (const auto& c : cases) {
         write_text(dir / "work" / "w.sweep.yaml", c.yaml);
@@ -261,6 +261,24 @@ TEST(HostileInput, ErrorLinesArePrintableAndEndInTheValidRange) {
         EXPECT_NE(first.find("valid: "), std::string::npos) << first;
         for (const char ch : first) EXPECT_TRUE(static_cast<unsigned char>(ch) >= 0x20 && ch != 0x7f) << c.args;
         EXPECT_FALSE(fs::exists(dir / "o")) << c.args;
+    }
+    fs::remove_all(dir);
+}
+
+// Found by fuzz/ (scripts/fuzz.sh): yaml-cpp 0.7's LoadAll loops for ever, allocating, on a
+// document that starts with ','. The inputs the fuzzer found are kept in fuzz/regressions/.
+TEST(HostileInput, DocumentsYamlCppCannotParseEndAsSyntaxErrors) {
+    const fs::path dir = scratch_dir("loadall");
+    write_text(dir / "comma.yaml", "\n,\n");
+    write_text(dir / "comma.sweep.yaml", "name: x\n,\n");
+    fs::copy_file(OPENDRAW_SOURCE_DIR "/fuzz/regressions/scene_loadall_loop.yaml", dir / "found.yaml");
+    fs::copy_file(OPENDRAW_SOURCE_DIR "/fuzz/regressions/sweep_loadall_loop.sweep.yaml", dir / "found.sweep.yaml");
+    for (const char* args : {"validate comma.yaml", "validate comma.sweep.yaml", "run found.yaml --out o",
+                             "sweep found.sweep.yaml --out o"}) {
+        const CommandResult r = run_opendraw(dir, args, 20);
+        EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.output;
+        EXPECT_NE(r.output.find(": YAML syntax error: "), std::string::npos) << args << "\n" << r.output;
+        EXPECT_FALSE(fs::exists(dir / "o"));
     }
     fs::remove_all(dir);
 }

@@ -124,7 +124,7 @@ TEST_F(SceneLoader, EmptyMapGivesDefaultsAndFileStemName) {
 TEST_F(SceneLoader, EmptyFileNullAndSecondDocumentAreRefused) {
     for (const char* text : {"", "# nothing set\n", "null\n", "~\n"})
         expect_error(text, "", {"empty scene (no keys); valid: a map of scene keys, or {} for every default"});
-    expect_error("name: a\n---\nname: b\n", "3:(document): ", {"a second YAML document; valid: one document per file"});
+    expect_error("name: a\n---\nname: b\n", "2:(document): ", {"a second YAML document; valid: one document per file"});
 }
 
 TEST_F(SceneLoader, ConvertsUnits) {
@@ -284,7 +284,7 @@ TEST_F(SceneLoader, MissingFile) {
 TEST_F(SceneLoader, YamlSyntaxErrorGivesLineAndColumn) {
     expect_error("machine:\n  draw: [0.03\ntime: {end_s: 1}\n", "3:5: YAML syntax error: ",
                  {"end of sequence flow not found"});
-    expect_error("a: 1\n---\nb: 2\n", "3:(document): ", {"one document"});
+    expect_error("a: 1\n---\nb: 2\n", "2:(document): ", {"one document"});
 }
 
 TEST_F(SceneLoader, UnknownKeySuggestsClosestSibling) {

@@ -3,6 +3,7 @@
 #include "scene/loader.hpp"
 
 #include "scene/input_file.hpp"
+#include "scene/yaml_documents.hpp"
 
 #include "model/model.hpp"
 
@@ -366,21 +367,21 @@ Where Loader::where_of(const std::string& key) const {
 YAML::Node Loader::parse_file() const {
     const std::string text = read_input_file(file_, "scene file", kMaxSceneFileBytes);
 
-    std::vector<YAML::Node> documents;
+    YamlDocuments documents;
     try {
-        documents = YAML::LoadAll(text);
+        documents = read_yaml_documents(text);
     } catch (const YAML::Exception& e) {
         if (e.mark.is_null()) throw SceneError(file_ + ": YAML syntax error: " + e.msg);
         throw SceneError(file_ + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                          ": YAML syntax error: " + e.msg);
     }
-    if (documents.size() > 1)
-        fail(locate("", documents[1].Mark()), "(document)", "a second YAML document; valid: one document per file");
+    if (documents.second)
+        fail(locate("", *documents.second), "(document)", "a second YAML document; valid: one document per file");
     // An empty file (or only comments, or null) is more likely a mistake than a wish for every
     // default; `{}` says that explicitly.
-    if (documents.empty() || documents.front().IsNull())
+    if (!documents.first || documents.first.IsNull())
         throw SceneError(file_ + ": empty scene (no keys); valid: a map of scene keys, or {} for every default");
-    return documents.front();
+    return documents.first;
 }
 
 // Writes one "dotted.key=value" into the tree, so that it then passes every check a file value does.

@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "scene/input_file.hpp"
+#include "scene/yaml_documents.hpp"
 #include "scene/loader.hpp"
 
 namespace opendraw {
@@ -46,10 +47,11 @@ public:
     YAML::Node parse() const {
         const std::string text = read_input_file(file_, "sweep file", kMaxSceneFileBytes);
         try {
-            const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-            if (documents.size() > 1)
-                fail(documents[1], "(document)", "a second YAML document; valid: one document per file");
-            YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+            const YamlDocuments documents = read_yaml_documents(text);
+            if (documents.second)
+                throw SceneError(file_ + ":" + std::to_string(documents.second->line + 1) +
+                                 ":(document): a second YAML document; valid: one document per file");
+            YAML::Node root = documents.first;
             if (!root.IsMap()) fail(root, "(document)", "must be a map; valid: keys name, scene, set, runs|grid, jobs, plots");
             return root;
         } catch (const YAML::Exception& e) {
