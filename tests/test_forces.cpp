@@ -315,7 +315,8 @@ TEST(ForceJacobian, KelvinVoigtMatchesCentralDifferences) {  // P7
 }
 
 TEST(ForceJacobian, BendingMatchesCentralDifferences) {  // P8, P9
-    for (auto [elastic, viscous] : {std::pair{true, false}, std::pair{false, true}, std::pair{true, true}}) {
+    for (const auto& terms : {std::pair{true, false}, std::pair{false, true}, std::pair{true, true}}) {
+        const bool elastic = terms.first, viscous = terms.second;  // named copies: clang 14 lambdas capture no bindings
         Chain c(9, 7);
         const std::string what = std::string("bending") + (elastic ? " elastic" : "") + (viscous ? " viscous" : "");
         check_jacobian(c, [&](const WebFrame& f) { add_bending(f, c.kappa_num.data(), c.cvb.data(), elastic, viscous); },
