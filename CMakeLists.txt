@@ -105,6 +105,15 @@ endforeach()
 # Benchmarks: built on request (`cmake --build build --target bench`), never run by ctest.
 add_executable(bench_render_pipeline EXCLUDE_FROM_ALL bench/render_pipeline.cpp)
 target_link_libraries(bench_render_pipeline PRIVATE opendraw_core)
+# Physics fuzz (label "fuzz", in the default suite): random valid parameter sets, every integrator.
+file(GLOB OPENDRAW_FUZZ_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/fuzz_*.cpp)
+if(OPENDRAW_FUZZ_TESTS)
+  add_executable(opendraw_fuzz_tests ${OPENDRAW_FUZZ_TESTS})
+  target_link_libraries(opendraw_fuzz_tests PRIVATE opendraw_core GTest::gtest_main)
+  target_compile_definitions(opendraw_fuzz_tests PRIVATE OPENDRAW_BIN="$<TARGET_FILE:opendraw>"
+                             OPENDRAW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(opendraw_fuzz_tests PROPERTIES LABELS fuzz COST 4000 DISCOVERY_TIMEOUT 60)
+endif()
 # Stability stress (label "stress"): the grid of N, nu and speed, and steps past the limit.
 file(GLOB OPENDRAW_STRESS_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/stress_*.cpp)
 if(OPENDRAW_STRESS_TESTS)

@@ -156,9 +156,16 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
 
     for (;;) {
         // Events found at the end of the last step (or inside it, where the stepper cut it short).
-        int events_now = 0;
-        for (; events_now < 8 && sys.probe().any_event(); ++events_now) {
-            const long releases_before = state.releases, attachments_before = state.attachments;
+        // A take-up removes nodes, so take-ups at one instant end by themselves; a release adds one,
+        // so more than kMaxReleasesAtOnce of them at one instant (alone or alternating with
+        // take-ups) is a cascade that would hold time still.
+        constexpr int kMaxReleasesAtOnce = 8;
+        int events_now = 0, releases_now = 0, roll2_releases_now = 0;
+        for (; releases_now < kMaxReleasesAtOnce && events_now < state.nodes() + kMaxReleasesAtOnce &&
+               sys.probe().any_event();
+             ++events_now) {
+            const long releases_before = state.releases, roll2_releases_before = state.roll2_releases,
+                       attachments_before = state.attachments;
             if (!sys.apply_events(t)) break;
             sys.derivative(t, state.y, f0);
             ++rhs_outside;
@@ -166,12 +173,14 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
                 for (Observer* o : observers) o->on_attach(t);
             if (state.releases != releases_before)
                 for (Observer* o : observers) o->on_release(t, state.phi1_rad);
+            releases_now += (state.releases != releases_before) + (state.roll2_releases != roll2_releases_before);
+            roll2_releases_now += state.roll2_releases != roll2_releases_before;
         }
         sys.update_health();
         const Probe& probe = sys.probe();
-        if (events_now == 8 && probe.any_event()) {
-            // Eight events at one instant and another pending: each new boundary node leaves at
-            // once (its centrifugal force alone beats the adhesion), so time would stand still.
+        if (probe.any_event() && (releases_now == kMaxReleasesAtOnce || events_now >= state.nodes() + kMaxReleasesAtOnce)) {
+            // Each new boundary node leaves at once (its centrifugal force, or the tension, beats
+            // the adhesion), so time would stand still.
             char buf[320];
             if (probe.release1())
                 std::snprintf(buf, sizeof buf,
@@ -184,9 +193,16 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
                               "%.4g N over the adhesion %.4g N); the web cannot stay on roll 2 at this speed: raise "
                               "adhesion.roll2_J_per_m2",
                               t, probe.roll2_normal_force_N, probe.roll2_threshold_N);
+            else if (roll2_releases_now > 0)
+                // A node released from roll 2 lies on its surface and is taken up again, then released.
+                std::snprintf(buf, sizeof buf,
+                              "release cascade at t = %.9g s: the node on roll 2 was released and taken up again %d "
+                              "times at this instant; the web cannot stay on roll 2 (adhesion %.4g N): raise "
+                              "adhesion.roll2_J_per_m2",
+                              t, roll2_releases_now, probe.roll2_threshold_N);
             else
                 std::snprintf(buf, sizeof buf,
-                              "attach cascade at t = %.9g s: a free node lies inside roll 2 after %d take-ups at this "
+                              "attach cascade at t = %.9g s: a free node lies inside roll 2 after %d events at this "
                               "instant",
                               t, events_now);
             result.message = buf;
@@ -198,6 +214,14 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
             if (!probe.finite)
                 std::snprintf(buf, sizeof buf, "numerical divergence at t = %.9g s: node %d has a non-finite state",
                               t, probe.first_nonfinite_node);
+            else if (probe.eps_max > kSanityStrain && broke)
+                // A web that broke and ran on (time.stop_at_break: false) may be torn further, e.g.
+                // one that never releases from roll 1: past strain 1 the model has no meaning.
+                std::snprintf(buf, sizeof buf,
+                              "strain out of the model's range at t = %.9g s: bond %d (nodes %d-%d) reached strain "
+                              "%.3g, after the web broke at t = %.6g s (time.stop_at_break: false)",
+                              t, probe.eps_max_bond, probe.eps_max_bond, probe.eps_max_bond + 1, probe.eps_max,
+                              result.break_time_s);
             else if (probe.eps_max > kSanityStrain)
                 std::snprintf(buf, sizeof buf,
                               "numerical divergence at t = %.9g s: bond %d (nodes %d-%d) reached strain %.3g",
