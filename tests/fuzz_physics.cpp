@@ -104,7 +104,7 @@ std::string random_scene(std::mt19937_64& rng, int index) {
 // Causes a diverged run may name (simulation.cpp): each is a diagnosis, not a shrug.
 bool names_a_cause(const std::string& message) {
     for (const char* cause : {"numerical divergence at t = ", "release cascade at t = ", "attach cascade at t = ",
-                              "numerical failure at t = ", "strain out of the model's range at t = "})
+                              "numerical failure at t = "})
         if (message.rfind(cause, 0) == 0) return message.size() > std::string(cause).size() + 5;
     return false;
 }

@@ -215,11 +215,12 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
                 std::snprintf(buf, sizeof buf, "numerical divergence at t = %.9g s: node %d has a non-finite state",
                               t, probe.first_nonfinite_node);
             else if (probe.eps_max > kSanityStrain && broke)
-                // A web that broke and ran on (time.stop_at_break: false) may be torn further, e.g.
-                // one that never releases from roll 1: past strain 1 the model has no meaning.
+                // A web that broke and ran on may be torn further (one that never releases from
+                // roll 1), or the integrator may have failed: both end the model's range.
                 std::snprintf(buf, sizeof buf,
-                              "strain out of the model's range at t = %.9g s: bond %d (nodes %d-%d) reached strain "
-                              "%.3g, after the web broke at t = %.6g s (time.stop_at_break: false)",
+                              "numerical divergence at t = %.9g s: bond %d (nodes %d-%d) reached strain %.3g, after "
+                              "the web broke at t = %.6g s and ran on (time.stop_at_break: false): an unstable step or "
+                              "the torn web",
                               t, probe.eps_max_bond, probe.eps_max_bond, probe.eps_max_bond + 1, probe.eps_max,
                               result.break_time_s);
             else if (probe.eps_max > kSanityStrain)
