@@ -47,7 +47,9 @@ TEST(Ensemble, WilsonIntervalMatchesKnownValues) {
     EXPECT_NEAR(a.high, 0.27753, 5e-6);
     const Interval b = wilson_interval(10, 10);
     EXPECT_NEAR(b.low, 0.72247, 5e-6);
-    EXPECT_NEAR(b.high, 1.0, 1e-15);
+    EXPECT_EQ(b.high, 1.0);
+    EXPECT_EQ(wilson_interval(0, 6).low, 0.0);  // exactly: 6 members gave 2.8e-17 before
+    EXPECT_EQ(wilson_interval(6, 6).high, 1.0);
     const Interval c = wilson_interval(5, 10);
     EXPECT_NEAR(c.low, 0.23659, 5e-6);
     EXPECT_NEAR(c.high, 0.76341, 5e-6);

@@ -15,7 +15,8 @@ Interval wilson_interval(long successes, long n, double z) {
     const double p = static_cast<double>(successes) / n, z2 = z * z, nn = static_cast<double>(n);
     const double centre = (p + z2 / (2 * nn)) / (1 + z2 / nn);
     const double half = z * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn)) / (1 + z2 / nn);
-    return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+    // At 0 of n (n of n) the bound is exactly 0 (1); rounding left 2.8e-17 in the table.
+    return {successes == 0 ? 0.0 : std::max(0.0, centre - half), successes == n ? 1.0 : std::min(1.0, centre + half)};
 }
 
 double quantile(std::vector<double> v, double q) {
