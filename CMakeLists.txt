@@ -14,7 +14,7 @@ find_package(GTest REQUIRED)
 find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
-# OSMesa exports every gl* entry point; never link libGL next to it (toolchain.md).
+# OSMesa exports every gl* entry point; never link libGL next to it (two GL libraries in one process clash).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
@@ -23,7 +23,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_compile_options(-Wall -Wextra)
 # -DOPENDRAW_NATIVE=ON compiles for the building machine's CPU (AVX2 and FMA on the hosts here):
-# 1.1-1.4x faster runs (README, "A build for the machine it runs on"; scripts/bench-native.sh).
+# 1.1-1.4x faster runs (docs/results/integrators-record.md, "A build for the machine it runs on"; scripts/bench-native.sh).
 # Off by default: such a binary may not start on an older CPU (sweeps sharded over a cluster),
 # and its rounding differs, which moves cases at a tipping point (Fig 15's 6 s grammage case runs
 # away under it); the gallery and the figure numbers are the generic build's.
@@ -126,7 +126,7 @@ if(OPENDRAW_STRESS_TESTS)
 endif()
 
 set(OPENDRAW_BENCHES bench_render_pipeline bench_work_precision bench_stability)
-# The stability report beside the stress label: the grid's runs as tables (README, "Numerical stability").
+# The stability report beside the stress label: the grid's runs as tables (docs/integrators.md, "Numerical stability").
 add_executable(bench_stability EXCLUDE_FROM_ALL bench/stability.cpp)
 target_link_libraries(bench_stability PRIVATE opendraw_core)
 add_executable(bench_work_precision EXCLUDE_FROM_ALL bench/work_precision.cpp)

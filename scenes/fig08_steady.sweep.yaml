@@ -1,6 +1,6 @@
 # Fig 8: strain along the web for N = 40 and N = 160 against the continuum law P18.
 #   opendraw sweep scenes/fig08_steady.sweep.yaml      -> renders/fig08_steady/fig08_strain.{svg,png}
-# N = 160 uses the linearly implicit extrapolation integrator (README, "Integrators"): the same
+# N = 160 uses the linearly implicit extrapolation integrator (docs/integrators.md): the same
 # steady state as richardson_euler (tests/long_steady_state.cpp) in a sixth of the time.
 name: fig08_steady
 scene: fig08_steady.yaml

@@ -1,6 +1,6 @@
 # Fig 8-10 of the paper: the steady state at 1400 m/min with nu = 30 m^2/s (Sec 3.1), the strain,
 # strain rate and curvature along the web at t = 0.5 s (steady within 0.05 s, as in the paper).
-# Material: the one calibration of every figure scene (README, "Calibration"): E = 3.0e7 Pa.
+# Material: the one calibration of every figure scene (docs/figures.md, "Calibration"): E = 3.0e7 Pa.
 name: fig08_steady
 calibration: "E* = 25,500 N m/kg"
 machine:

@@ -1,5 +1,5 @@
 # Fig 11-12 of the paper: the control parameters of Sec 3 (nu = 10 m^2/s, N = 40) at one machine
-# speed, recorded at t = 0.32 s. Material: the calibration of every figure scene (README).
+# speed, recorded at t = 0.32 s. Material: the calibration of every figure scene (docs/figures.md).
 name: fig11_speed
 calibration: "E* = 25,500 N m/kg"
 machine:

@@ -1,6 +1,6 @@
 # Fig 13-14 of the paper: at 1600 m/min a 15 % softer web enters the draw at t = 5 s for 3 s (the
 # sweep varies the duration: 3, 4, 5 s). The run goes on after a break-strain crossing, as the
-# paper's curves do. Material: the calibration of every figure scene (README, "Calibration").
+# paper's curves do. Material: the calibration of every figure scene (docs/figures.md, "Calibration").
 name: fig13_modulus_drop
 calibration: "E* = 25,500 N m/kg"
 machine:

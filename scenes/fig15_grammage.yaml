@@ -1,6 +1,6 @@
 # Fig 15 of the paper: at 1600 m/min the grammage of the incoming web rises by 15 % over 2 s from
 # t = 5 s (exponential ramp), stays for the duration (the sweep: 6-10 s, counted from t = 5 s to
-# the start of the 2 s exponential restoration). Material: the figure calibration (README).
+# the start of the 2 s exponential restoration). Material: the figure calibration (docs/figures.md).
 name: fig15_grammage
 calibration: "E* = 25,500 N m/kg"
 machine:

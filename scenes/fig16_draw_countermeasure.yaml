@@ -1,6 +1,6 @@
 # Fig 16 of the paper: the runaway of Fig 13 (5 s modulus drop at 1600 m/min) with the draw raised
 # to 3.5 % at t = 15 s, lowered to 3.25 % at 25 s and restored to 3 % at 30 s.
-# Material: the calibration of every figure scene (README, "Calibration").
+# Material: the calibration of every figure scene (docs/figures.md, "Calibration").
 name: fig16_draw_countermeasure
 calibration: "E* = 25,500 N m/kg"
 machine:

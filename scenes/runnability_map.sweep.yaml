@@ -1,6 +1,6 @@
 # Runnability map: the status of a 3 s run (steady, transient or break) over machine speed and
 # Young's modulus, N = 40, nu = 10 m^2/s. It measures where runaway starts for the paper's
-# E = 3.5e7 Pa and for the figure calibration E = 3.0e7 Pa (README, "Calibration").
+# E = 3.5e7 Pa and for the figure calibration E = 3.0e7 Pa (docs/figures.md, "Calibration").
 #   opendraw sweep scenes/runnability_map.sweep.yaml   -> renders/runnability_map/runnability_map.{svg,png}
 name: runnability_map
 scene: fig11_speed.yaml

@@ -1,5 +1,5 @@
 # Fig 8-10 of the paper: the steady open draw at 1400 m/min with a 3% draw and nu = 30 m^2/s.
-# Everything not given here takes the paper's Sec 3 values (see README, "Parameters").
+# Everything not given here takes the paper's Sec 3 values (docs/scene-keys.md).
 name: steady_state
 machine:
   speed_m_per_min: 1400

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the figures of the paper's Section 3 (README, "The paper's figures") into
+# Regenerates the figures of the paper's Section 3 (docs/figures.md) into
 # renders/<sweep>/, renders the teaching demo, and copies the gallery pictures to docs/gallery/.
 # Usage: bash scripts/figures.sh [SWEEP_NAME ...]   (default: every scenes/*.sweep.yaml)
 set -euo pipefail

@@ -71,7 +71,7 @@ inline Outcome run_sweep_case(const std::string& sweep, int index, const std::ve
 // +-0.1 % within a cycle, which the one-second mean removes), and the release point has settled:
 // its means over the last two seconds agree within 0.2 deg. Whether it settled where it sat
 // before the perturbation is a separate claim (`returned`): at 1600 m/min the model has a second
-// steady state, at phi1 = -0.7 deg instead of 0.94 deg (README, "differs from the paper").
+// steady state, at phi1 = -0.7 deg instead of 0.94 deg (docs/figures.md, "differs from the paper").
 struct Recovery {
     double eps_tail, phi1_tail, phi1_prev, phi1_before, eps_peak;
     bool recovered() const { return std::abs(eps_tail - 0.03) <= 5e-4 && std::abs(phi1_tail - phi1_prev) < 0.2; }

@@ -49,7 +49,7 @@ struct FiniteCheck final : Observer {
     }
 };
 
-// A scene drawn at random inside the documented ranges (README, "Parameters"), kept to what a
+// A scene drawn at random inside the documented ranges (docs/scene-keys.md), kept to what a
 // short run can cover: up to 80 nodes and 25 ms.
 std::string random_scene(std::mt19937_64& rng, int index) {
     auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };

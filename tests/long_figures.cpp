@@ -1,9 +1,9 @@
 // The paper's Section 3 figures with 40-60 s transients (Fig 13, 15 and 16) under the one
-// material calibration, run from the shipped sweep files in scenes/ (README, "Gallery" and
+// material calibration, run from the shipped sweep files in scenes/ (docs/figures.md, "Gallery" and
 // "Calibration"): minutes each with the paper's scheme, hence label "long" (the shorter figures
 // are in medium_figures.cpp). Each case is one run, so ctest spreads them over the cores. The
 // claims checked are the paper's qualitative ones; the numbers they rest on are printed and
-// quoted in the README.
+// quoted in docs/figures.md.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -18,7 +18,7 @@ using namespace opendraw::testing;
 // Which of the two at 1600 m/min is not asserted (P15: tests must not assume uniqueness). It
 // returns to the phi1 = 0.94 deg it left in this build; it settles at the second steady state,
 // -0.69 deg, when only the turn angle's rounding changes, and so does seulex under either rounding
-// (README, "Rounding alone moves Fig 15's 6 s case and Fig 13's 3 s and 4 s cases").
+// (docs/figures.md, "Rounding alone moves Fig 15's 6 s case and Fig 13's 3 s and 4 s cases").
 TEST(Figures, Fig13_3sDropRecovers) { EXPECT_TRUE(recovery(run_sweep_case("fig13_modulus_drop", 0), 5.0).recovered()); }
 
 namespace {
@@ -48,7 +48,7 @@ Trend trend(const Trace& t, const char* label) {
 // by the 5 s case's measure it has not run away by the run's end, 45 s.
 TEST(Figures, Fig13_4sDropHasNotRunAwayBy45s) {
     const Outcome o = run_sweep_case("fig13_modulus_drop", 1);
-    recovery(o, 5.0);  // printed only: the end state the README quotes
+    recovery(o, 5.0);  // printed only: the end state docs/figures.md quotes
     const Trend r = trend(o.trace, "4 s drop");
     EXPECT_FALSE(r.eps_creeps_up());
     EXPECT_FALSE(r.phi1_falls());
@@ -86,7 +86,7 @@ TEST(Figures, Fig16_DrawStopsTheRunaway) {
 // runs away: the release point keeps falling long after the grammage is restored (t = 14 s).
 // The threshold duration therefore lies between 5 and 7 s (the paper: between 7 and 8 s). The
 // 6 s case lies on it and is not pinned: it recovers in the default build, and runs away when
-// only the rounding changes (-march=native, or a turn angle 2 ulp off; README, "Rounding alone
+// only the rounding changes (-march=native, or a turn angle 2 ulp off; docs/figures.md, "Rounding alone
 // moves Fig 15's 6 s case and Fig 13's 3 s and 4 s cases"). The 5 s case returned to
 // phi1 = 0.94 deg by 30 s in both builds. The 7 s case is cut at 40 s, where the trend is already
 // 20 s long.

@@ -1,8 +1,8 @@
 // The paper's Section 3 figures that take about a minute each (Fig 11, 12 and 17) under the one
-// material calibration, run from the shipped sweep files in scenes/ (README, "Gallery" and
+// material calibration, run from the shipped sweep files in scenes/ (docs/figures.md, "Gallery" and
 // "Calibration"). Label "medium": the default suite runs them, the quick loop (-L fast) does not;
 // the longer transients are in long_figures.cpp. The claims checked are the paper's qualitative
-// ones; the numbers they rest on are printed and quoted in the README.
+// ones; the numbers they rest on are printed and quoted in docs/figures.md.
 #include <gtest/gtest.h>
 
 #include <cstdio>

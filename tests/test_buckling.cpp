@@ -63,7 +63,7 @@ TEST(Elastica, ClosedFormMatchesTheIssueValues) {
 // Table 2, eps = 0.25. The table's N = 81 entry (8.84632e-4) contradicts its own difference
 // column: Delta/3 = -1.775e-7 there means K(81) = 8.85158e-4 - 3 * 1.775e-7 = 8.846255e-4, and
 // our N = 11, 21, 41 values reproduce every other digit of the table. We test N = 81 against the
-// value the column implies, and show the distance to the printed entry (README, "Appendix").
+// value the column implies, and show the distance to the printed entry (docs/validation.md).
 TEST(Buckling, Table2_yR) {
     const struct {
         int n;

@@ -1,4 +1,4 @@
-// Command line (contracts.md): bad input exits 2 with one line naming file:line:key and the valid
+// Command line (docs/outputs.md): bad input exits 2 with one line naming file:line:key and the valid
 // range, and writes nothing; a good run writes the contracted files atomically.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Sweeps (README, "Sweeps"): the sweep file's checks, the run order, and that sharded-and-merged
+// Sweeps (docs/sweeps.md): the sweep file's checks, the run order, and that sharded-and-merged
 // sweeps give the unsharded table byte for byte.
 #include <gtest/gtest.h>
 
@@ -166,7 +166,7 @@ TEST(Sweep, TableQuotesLabelsAndReadsThemBack) {
     fs::remove_all(dir);
 }
 
-// Every figure scene uses the one material calibration (README, "Calibration"), and names it.
+// Every figure scene uses the one material calibration (docs/figures.md, "Calibration"), and names it.
 TEST(Sweep, FigureScenesShareOneCalibration) {
     int checked = 0;
     for (const auto& e : fs::directory_iterator(fs::path(OPENDRAW_SOURCE_DIR) / "scenes")) {

@@ -1,4 +1,4 @@
-// Command-line parsing (contracts.md). Parsing only: no file is touched here.
+// Command-line parsing (docs/outputs.md). Parsing only: no file is touched here.
 #pragma once
 
 #include <optional>

@@ -1,4 +1,4 @@
-// The ensemble report of a sweep whose cells are ensembles (P20-P22; README, "Ensembles"):
+// The ensemble report of a sweep whose cells are ensembles (P20-P22; docs/ensembles.md):
 // ensemble.csv, per cell the members per verdict with 95 % Wilson intervals, and bands.csv, per
 // cell and sample instant the members' 10, 50 and 90 % points of eps_T and phi1. Both are made
 // from table.csv and the members' timeseries, so merged shards give the same bytes.

@@ -9,7 +9,7 @@
 
 namespace opendraw {
 
-// Exit codes (contracts.md): 0 success, 2 bad input, 3 numerical failure, 1 anything else.
+// Exit codes (docs/outputs.md): 0 success, 2 bad input, 3 numerical failure, 128 + signal, 1 anything else.
 int run_command(const CliArgs& args);
 int validate_command(const CliArgs& args);
 

@@ -8,7 +8,7 @@
 
 namespace opendraw {
 
-// opendraw sweep (README, "Sweeps"). Exit codes as for run; 3 if any run diverged.
+// opendraw sweep (docs/sweeps.md). Exit codes as for run; 3 if any run diverged.
 int sweep_command(const CliArgs& args);
 // The runs of a loaded sweep with the command line's flags (--out, --jobs, --shard, --merge, ...):
 // what sweep_command does after loading, and what `opendraw run` does with an ensemble.

@@ -1,4 +1,4 @@
-// The sweep table (README, "Sweeps"): one CSV row per run, written identically by a whole sweep
+// The sweep table (docs/sweeps.md): one CSV row per run, written identically by a whole sweep
 // and by its shards, so that merged shards equal the unsharded table byte for byte.
 #pragma once
 

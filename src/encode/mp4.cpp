@@ -72,7 +72,7 @@ struct Mp4Writer::Impl {
             if (err == AVERROR(EAGAIN) || err == AVERROR_EOF) return;
             check(err, "encoding");
             // Duration in codec ticks before rescaling, else the last frame's duration is lost
-            // and the movie comes out short (toolchain.md).
+            // and the movie comes out short.
             packet->duration = 1;
             av_packet_rescale_ts(packet.get(), encoder->time_base, stream->time_base);
             packet->stream_index = stream->index;

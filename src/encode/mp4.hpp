@@ -1,4 +1,4 @@
-// H.264 (libx264) in MP4 from RGB frames: the `movie.mp4` output (contracts.md).
+// H.264 (libx264) in MP4 from RGB frames: the `movie.mp4` output (docs/outputs.md).
 #pragma once
 
 #include <filesystem>

@@ -134,7 +134,7 @@ BucklingResult solve_buckling(const Scene& s) {
     out.centre_offset_m = gy[c] + delta[k + c - 1];
     // Radius at the centre node, R = a0 / (2 cos(gamma/2)): the paper's definition (Eq. 8's
     // law of cosines with a0, Fig 10's kappa = 2 cos(gamma/2) / a0). With the actual arm length
-    // instead, R is smaller by the axial compression F/(EWT) ~ 1e-6 (see README).
+    // instead, R is smaller by the axial compression F/(EWT) ~ 1e-6 (docs/model.md).
     const double half_turn = 0.5 * std::abs(beam.turn_at(c));
     out.yR_m2 = out.centre_offset_m * a0 / (2.0 * std::sin(half_turn));
     out.yR_actual_arm_m2 =

@@ -3,7 +3,7 @@
 // It is explicit, but its s stages follow shifted Chebyshev polynomials, so its real stability
 // interval grows as 0.65 s^2: the step is chosen by accuracy and s by the spectral radius
 // (power method), s ~ sqrt(h rho). On the web the stiff modes, the overdamped grid-scale ones of
-// P7's bond damping, lie near the negative real axis (physics.md), which is where RKC is stable.
+// P7's bond damping, lie near the negative real axis, which is where RKC is stable.
 // Events: located on the cubic Hermite interpolant (third order, above the method's own) and
 // refined with RKC steps, as in gbs.
 #pragma once

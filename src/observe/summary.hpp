@@ -1,4 +1,4 @@
-// summary.json (contracts.md): one JSON object describing a finished run.
+// summary.json (docs/outputs.md): one JSON object describing a finished run.
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// Observers that write the run's files (contracts.md): timeseries.csv and profile_<t>.csv.
+// Observers that write the run's files (docs/outputs.md): timeseries.csv and profile_<t>.csv.
 #pragma once
 
 #include <filesystem>

@@ -1,5 +1,5 @@
 // OpenGL through OSMesa only: libOSMesa exports every gl* entry point, so the prototypes are
-// declared directly and no loader (and never libGL) is linked (toolchain.md).
+// declared directly and no loader (and never libGL) is linked: two GL libraries in one process clash.
 #pragma once
 
 #define GL_GLEXT_PROTOTYPES 1

@@ -15,7 +15,7 @@ namespace opendraw {
 //                                                      left out, with its colon, for defaulted values)
 //   "<file>:<line>:<column>: YAML syntax error: <message>"
 //   "<file>: cannot read scene file"
-// Limits on what a scene may ask for, checked before any work (README, "Limits").
+// Limits on what a scene may ask for, checked before any work (docs/robustness.md, "Limits").
 inline constexpr long kMaxSampleRows = 1'000'000;   // timeseries.csv rows per run
 inline constexpr long kMaxMovieFrames = 100'000;    // 55 min of video at 30 fps
 

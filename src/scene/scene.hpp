@@ -92,7 +92,7 @@ struct Forces {
 struct Numerics {
     int nodes = 40;
     // seulex: the fastest method that meets issue 4's accuracy on (b) at N = 40 and N = 160, and
-    // the fastest on (c) (README, "Integrators").
+    // the fastest on (c) (docs/integrators.md).
     IntegratorKind integrator = IntegratorKind::seulex;
     double macro_step_s = 0.0;  // 0 = chosen from the stability bound (auto)
     double step_safety = 0.8;   // fraction of the stability bound used by auto

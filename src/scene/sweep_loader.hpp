@@ -1,4 +1,4 @@
-// Sweep files (README, "Sweeps"): YAML in, a checked Sweep out. Every run's scene is loaded and
+// Sweep files (docs/sweeps.md): YAML in, a checked Sweep out. Every run's scene is loaded and
 // validated here, before anything runs, so a bad override fails the whole sweep at once.
 #pragma once
 

@@ -5,7 +5,7 @@
 
 namespace opendraw {
 
-// Classifies a finished run from its sampled eps_T(t) and phi1(t) (see README, "Run status"):
+// Classifies a finished run from its sampled eps_T(t) and phi1(t) (docs/outputs.md, "Run status"):
 // the last 40% of the run is split in two halves; "steady" when the half-means of eps_T agree
 // within 1e-4 and sit within 1e-3 of the final draw and those of phi1 within 0.5 degrees,
 // "transient" otherwise, "completed" when the run is shorter than 50 ms or has fewer than 20 samples.
