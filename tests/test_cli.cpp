@@ -41,6 +41,7 @@ const BadInput kBadInputs[] = {
     // Issue 29: values the old range let through that hung a run or wrote without bound.
     {"roll2_adhesion_below_centrifugal", "adhesion:\n  roll2_J_per_m2: 0.5\n", "", "bad.yaml:2:adhesion.roll2_J_per_m2: too small"},
     {"rows_without_bound", "time:\n  end_s: 0.01\n  sample_interval_s: 1.0e-12\n", "", "bad.yaml:3:time.sample_interval_s: gives"},
+    {"snapshots_without_bound", "time:\n  end_s: 0.01\noutputs:\n  snapshots: [SNAPSHOTS]\n", "", "bad.yaml:4:outputs.snapshots: 1001 instants"},
     {"frames_without_bound", "outputs:\n  movie:\n    sim_seconds_per_video_second: 1.0e-9\n", "", "bad.yaml:3:outputs.movie.sim_seconds_per_video_second: gives"},
 };
 
@@ -54,7 +55,13 @@ class BadInputTest : public ::testing::TestWithParam<BadInput> {};
 TEST_P(BadInputTest, ExitsTwoNamesTheKeyAndWritesNothing) {
     const BadInput& c = GetParam();
     const fs::path dir = scratch_dir(c.label);
-    write_text(dir / "bad.yaml", c.yaml);
+    std::string yaml = c.yaml;
+    if (const std::size_t at = yaml.find("SNAPSHOTS"); at != std::string::npos) {  // 1001 distinct instants
+        std::string times;
+        for (int i = 0; i <= 1000; ++i) times += (i ? ", " : "") + std::to_string(i * 1e-5);
+        yaml.replace(at, 9, times);
+    }
+    write_text(dir / "bad.yaml", yaml);
     for (const char* cmd : {"run", "validate"}) {
         const std::string args = std::string(cmd) + " bad.yaml " + c.extra_args +
                                  (std::string(cmd) == "run" ? " --out out_dir" : "");

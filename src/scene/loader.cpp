@@ -899,6 +899,11 @@ void Loader::check_relations() {
         }
         std::sort(times->begin(), times->end());
         times->erase(std::unique(times->begin(), times->end()), times->end());
+        const std::size_t limit = times == &scene_.outputs.snapshot_times_s ? kMaxSnapshots : kMaxProfiles;
+        if (times->size() > limit)
+            fail(where_of(list_key), list_key,
+                 std::to_string(times->size()) + " instants, more than the limit of " + std::to_string(limit) +
+                     "; valid: at most " + std::to_string(limit) + " distinct instants (a movie shows a stretch of time)");
     }
 
     // yuv420p halves the chroma planes: H.264 frames need even sizes (PNG output keeps the rule
