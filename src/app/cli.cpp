@@ -8,10 +8,11 @@ namespace opendraw {
 const char* const kUsage =
     "usage: opendraw run SCENE.yaml [--out DIR] [--set KEY=VALUE ...] [--no-render] [--quiet]\n"
     "       opendraw validate SCENE.yaml|SWEEP.sweep.yaml [--set KEY=VALUE ...]\n"
-    "       opendraw sweep SWEEP.yaml [--out DIR] [--set KEY=VALUE ...] [--jobs J] [--shard I/N | --merge | --plots-only]\n"
-    "                                 [--render] [--quiet]\n"
+    "       opendraw sweep SWEEP.sweep.yaml [--out DIR] [--set KEY=VALUE ...] [--jobs J] [--shard I/N | --merge | --plots-only]\n"
+    "                                       [--render] [--quiet]\n"
     "       opendraw diff A.png B.png [--tolerance PERCENT] [--threshold LEVELS] [--out DIFF.png]\n"
-    "       opendraw --help\n";
+    "       opendraw keys [--markdown]\n"
+"       opendraw --help\n";
 
 namespace {
 
@@ -40,7 +41,7 @@ CliArgs parse_cli(int argc, const char* const* argv) {
     if (argc < 2) throw CliError("missing command");
     a.command = argv[1];
     if (a.command != "run" && a.command != "validate" && a.command != "sweep")
-        throw CliError("unknown command '" + a.command + "'; valid: run, validate, sweep, diff");
+        throw CliError("unknown command '" + a.command + "'; valid: run, validate, sweep, diff, keys");
     const bool sweep = a.command == "sweep";
     for (int i = 2; i < argc; ++i) {
         const std::string arg = argv[i];

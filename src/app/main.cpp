@@ -5,6 +5,7 @@
 
 #include "app/cli.hpp"
 #include "app/diff.hpp"
+#include "app/keys.hpp"
 #include "app/run.hpp"
 #include "app/sweep.hpp"
 #include "scene/loader.hpp"
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
         }
     }
     if (argc >= 2 && std::string(argv[1]) == "diff") return diff_command(argc - 2, argv + 2);
+    if (argc >= 2 && std::string(argv[1]) == "keys") return keys_command(argc - 2, argv + 2);
     CliArgs args;
     try {
         args = parse_cli(argc, argv);

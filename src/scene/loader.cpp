@@ -100,10 +100,19 @@ struct Field {
 
 using Handler = std::function<void(const Field&)>;
 
-// One valid key of a map and what to do with its value.
+// What the key reference (`opendraw keys`, docs/scene-keys.md) says about a key. The handlers
+// that store a checked value fill in the type, unit, default and range themselves; a key read by
+// its own code says them here. A default given here overrides the stored one (e.g. "auto").
+struct Doc {
+    std::string_view meaning;
+    std::string_view type = {}, unit = {}, default_value = {}, valid = {};
+};
+
+// One valid key of a map, what to do with its value, and what it means.
 struct Key {
     std::string_view name;
     Handler read;
+    Doc doc = {};
 };
 
 // 12 significant digits: a sum such as 0.65 + 0.675 prints as 1.325, not 1.3250000000000002.
@@ -283,6 +292,8 @@ class Loader {
 public:
     explicit Loader(std::string file) : file_(std::move(file)) {}
     Scene load(const std::vector<std::string>& overrides);
+    // Every key the loader accepts, walked from the same key lists that read a scene.
+    std::vector<KeyReference> reference();
 
 private:
     [[noreturn]] void fail(const Where& where, const std::string& key, const std::string& text) const;
@@ -339,6 +350,14 @@ private:
     std::map<std::string, Where> given_;  // every key and list entry present in the document
     std::vector<PendingValue> pending_values_;
     Scene scene_;
+    // While reference() walks the keys: where each is noted, and the meaning of the current one.
+    std::vector<KeyReference>* reference_ = nullptr;
+    Doc doc_;
+    void note(const Field& f, std::string type, std::string unit, std::string default_value, std::string valid) const {
+        reference_->push_back({f.key, std::move(type), std::move(unit),
+                               doc_.default_value.empty() ? std::move(default_value) : std::string(doc_.default_value),
+                               std::move(valid), std::string(doc_.meaning)});
+    }
 };
 
 void Loader::fail(const Where& where, const std::string& key, const std::string& text) const {
@@ -444,6 +463,25 @@ void Loader::apply_override(YAML::Node root, const std::string& assignment) {
 }
 
 void Loader::read_map(const Field& section, std::initializer_list<Key> keys) {
+    if (reference_) {
+        // Each key's handler on an empty value: the storing handlers note themselves, sections
+        // recurse, and a key read by its own code (which fails on the empty value) is noted from
+        // its Doc.
+        for (const Key& k : keys) {
+            const Field field{YAML::Node(), child_of(section.key, k.name), Where{}};
+            doc_ = k.doc;
+            const std::size_t before = reference_->size();
+            try {
+                k.read(field);
+            } catch (const std::exception&) {
+            }
+            if (reference_->size() == before)
+                reference_->push_back({field.key, std::string(k.doc.type), std::string(k.doc.unit),
+                                       std::string(k.doc.default_value), std::string(k.doc.valid),
+                                       std::string(k.doc.meaning)});
+        }
+        return;
+    }
     std::vector<std::string_view> valid;
     for (const Key& k : keys) valid.push_back(k.name);
     if (section.node.IsNull()) return;  // e.g. "machine:" with all its keys commented out
@@ -466,7 +504,7 @@ void Loader::read_map(const Field& section, std::initializer_list<Key> keys) {
 
 void Loader::read_list(const Field& list, const std::string& expected, const std::string& valid,
                        const Handler& read_item) {
-    if (list.node.IsNull()) return;
+    if (reference_ || list.node.IsNull()) return;
     if (!list.node.IsSequence())
         fail(list.where, list.key, "must be " + expected + " (got " + describe(list.node) + "); valid: " + valid);
     for (std::size_t i = 0; i < list.node.size(); ++i) {
@@ -514,11 +552,15 @@ E Loader::choice(const Field& f, const std::pair<std::string_view, E> (&options)
 }
 
 Handler Loader::store(double& target, Limits limits) {
-    return [this, &target, limits](const Field& f) { target = number(f, limits); };
+    return [this, &target, limits](const Field& f) {
+        if (reference_) return note(f, "number", std::string(limits.unit), std::isinf(target) ? ".inf" : format(target), limits.valid());
+        target = number(f, limits);
+    };
 }
 
 Handler Loader::store(bool& target) {
     return [this, &target](const Field& f) {
+        if (reference_) return note(f, "bool", "", target ? "true" : "false", "true | false");
         const std::string s = f.node.IsScalar() ? f.node.Scalar() : "";
         // YAML 1.2 booleans only: "yes"/"on" are strings there, and a silent guess would hide a typo.
         if (is_plain(f.node) && (s == "true" || s == "True" || s == "TRUE")) target = true;
@@ -528,12 +570,25 @@ Handler Loader::store(bool& target) {
 }
 
 Handler Loader::store(int& target, int lo, int hi, bool odd) {
-    return [this, &target, lo, hi, odd](const Field& f) { target = integer(f, lo, hi, odd); };
+    return [this, &target, lo, hi, odd](const Field& f) {
+        if (reference_)
+            return note(f, "integer", "", std::to_string(target),
+                        "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]" + (odd ? ", odd" : ""));
+        target = integer(f, lo, hi, odd);
+    };
 }
 
 template <class E, std::size_t N>
 Handler Loader::store(E& target, const std::pair<std::string_view, E> (&options)[N]) {
-    return [this, &target, &options](const Field& f) { target = choice(f, options); };
+    return [this, &target, &options](const Field& f) {
+        if (reference_) {
+            std::string current;
+            for (const auto& [name, value] : options)
+                if (value == target && current.empty()) current = name;
+            return note(f, "choice", "", current, join(names(options), " | "));
+        }
+        target = choice(f, options);
+    };
 }
 
 void Loader::read_scene(const Field& root) {
@@ -544,18 +599,18 @@ void Loader::read_scene(const Field& root) {
                  fail(f.where, f.key,
                       "must be a name (got " + describe(f.node) + "); valid: " + std::string(kNameRule));
              scene_.name = f.node.Scalar();
-         }},
-        {"experiment", store(scene_.experiment, kExperiments)},
+         }, {"output folder name (renders/<name>/)", "text", "", "the file stem", "1-100 characters of [A-Za-z0-9_.-], not . or .."}},
+        {"experiment", store(scene_.experiment, kExperiments), {"open_draw (the draw) or buckling (the Appendix experiment)"}},
         {"calibration",
          [&](const Field& f) {
              if (!f.node.IsScalar() || f.node.Scalar().empty())
                  fail(f.where, f.key, "must be a short text (got " + describe(f.node) + "); valid: e.g. 'E* = 25,500 N m/kg'");
              scene_.calibration = f.node.Scalar();
-         }},
+         }, {"the material calibration the scene uses, named in plot captions", "text", "", "none", "a short text"}},
         {"geometry", [&](const Field& f) { read_geometry(f); }},
         {"machine", [&](const Field& f) { read_machine(f); }},
         {"adhesion", [&](const Field& f) { read_adhesion(f); }},
-        {"boundary", [&](const Field& f) { read_map(f, {{"take_up", store(scene_.boundary.take_up, kTakeUps)}}); }},
+        {"boundary", [&](const Field& f) { read_map(f, {{"take_up", store(scene_.boundary.take_up, kTakeUps), {"P15\'s take-up rule: any_node (the first free node inside roll 2 attaches, those downstream are dropped) or last_node (only the last free node attaches)"}}}); }},
         {"web", [&](const Field& f) { read_web(f); }},
         {"forces", [&](const Field& f) { read_forces(f); }},
         {"numerics", [&](const Field& f) { read_numerics(f); }},
@@ -567,29 +622,30 @@ void Loader::read_scene(const Field& root) {
         {"verdict", [&](const Field& f) { read_verdict(f); }},
         {"perturbations",
          [&](const Field& f) {
+             if (reference_) return read_perturbation(Field{YAML::Node(), child_of(f.key, "N"), Where{}});
              read_list(f, "a sequence of perturbations",
                        "a sequence of maps with keys quantity, duration_s, factor, ...",
                        [&](const Field& item) { read_perturbation(item); });
-         }},
+         }, {"a list of perturbations (the keys below, per entry)", "list", "", "[]", "a sequence of maps"}},
     });
 }
 
 void Loader::read_geometry(const Field& section) {
     Geometry& g = scene_.geometry;
     read_map(section, {
-        {"center_distance_m", store(g.center_distance_m, above(0, "m"))},
-        {"roll1_radius_m", store(g.roll1_radius_m, above(0, "m"))},
-        {"roll2_radius_m", store(g.roll2_radius_m, above(0, "m"))},
+        {"center_distance_m", store(g.center_distance_m, above(0, "m")), {"L, the distance between the roll centres"}},
+        {"roll1_radius_m", store(g.roll1_radius_m, above(0, "m")), {"r1, the radius of roll 1 (the web releases from it)"}},
+        {"roll2_radius_m", store(g.roll2_radius_m, above(0, "m")), {"r2, the radius of roll 2 (it takes the web up)"}},
         {"machine_angle_deg",
-         [&](const Field& f) { g.machine_angle_rad = number(f, finite("deg")) * std::numbers::pi / 180.0; }},
+         [&](const Field& f) { g.machine_angle_rad = number(f, finite("deg")) * std::numbers::pi / 180.0; }, {"theta of Eq. 14: the line of centres against the horizontal (gravity)", "number", "deg", "0", "any finite value in deg"}},
     });
 }
 
 void Loader::read_machine(const Field& section) {
     Machine& m = scene_.machine;
     read_map(section, {
-        {"speed_m_per_min", [&](const Field& f) { m.speed_m_per_s = number(f, above(0, "m/min")) / 60.0; }},
-        {"draw", store(m.draw, above(-1, ""))},
+        {"speed_m_per_min", [&](const Field& f) { m.speed_m_per_s = number(f, above(0, "m/min")) / 60.0; }, {"v2, the surface speed of roll 2 (converted to m/s)", "number", "m/min", "1400", "> 0 m/min"}},
+        {"draw", store(m.draw, above(-1, "")), {"(v2 - v1) / v1: how much faster roll 2 runs than roll 1"}},
     });
 }
 
@@ -597,34 +653,34 @@ void Loader::read_adhesion(const Field& section) {
     Adhesion& a = scene_.adhesion;
     // J/m^2 and N/m are the same unit: no conversion.
     read_map(section, {
-        {"roll1_J_per_m2", store(a.roll1_N_per_m, or_inf(above(0, "J/m^2")))},
-        {"roll2_J_per_m2", store(a.roll2_N_per_m, or_inf(above(0, "J/m^2")))},
+        {"roll1_J_per_m2", store(a.roll1_N_per_m, or_inf(above(0, "J/m^2"))), {"W_a\', the adhesion of roll 1 per area (J/m^2 = N/m); .inf never releases"}},
+        {"roll2_J_per_m2", store(a.roll2_N_per_m, or_inf(above(0, "J/m^2"))), {"the adhesion of roll 2; .inf never releases (the paper\'s case)"}},
     });
 }
 
 void Loader::read_web(const Field& section) {
     WebMaterial& w = scene_.web;
     read_map(section, {
-        {"density_kg_per_m3", store(w.density_kg_per_m3, above(0, "kg/m^3"))},
-        {"thickness_m", store(w.thickness_m, above(0, "m"))},
-        {"width_m", store(w.width_m, above(0, "m"))},
-        {"youngs_modulus_Pa", store(w.youngs_modulus_Pa, above(0, "Pa"))},
-        {"viscosity_m2_per_s", store(w.viscosity_m2_per_s, above(0, "m^2/s"))},
-        {"break_strain", store(w.break_strain, above(0, ""))},
+        {"density_kg_per_m3", store(w.density_kg_per_m3, above(0, "kg/m^3")), {"rho, the density of the wet web"}},
+        {"thickness_m", store(w.thickness_m, above(0, "m")), {"T, the web thickness"}},
+        {"width_m", store(w.width_m, above(0, "m")), {"W, the web width"}},
+        {"youngs_modulus_Pa", store(w.youngs_modulus_Pa, above(0, "Pa")), {"E, Young\'s modulus of the wet web"}},
+        {"viscosity_m2_per_s", store(w.viscosity_m2_per_s, above(0, "m^2/s")), {"nu, the kinematic viscosity of the Kelvin-Voigt damping (Eq. 7)"}},
+        {"break_strain", store(w.break_strain, above(0, "")), {"the strain at which the web breaks (eps_max above it is a break)"}},
     });
 }
 
 void Loader::read_forces(const Field& section) {
     Forces& f = scene_.forces;
     read_map(section, {
-        {"bending", store(f.bending)},
-        {"viscous_bending", store(f.viscous_bending)},
-        {"gravity", store(f.gravity)},
-        {"air_friction", store(f.air_friction)},
-        {"contact", store(f.contact)},
-        {"gravity_m_per_s2", store(f.gravity_m_per_s2, at_least(0, "m/s^2"))},
-        {"air_viscosity_Pa_s", store(f.air_viscosity_Pa_s, at_least(0, "Pa s"))},
-        {"contact_radius_factor", store(f.contact_radius_factor, above_up_to(0, 1))},
+        {"bending", store(f.bending), {"elastic bending moments (P8)"}},
+        {"viscous_bending", store(f.viscous_bending), {"viscous bending moments (P9)"}},
+        {"gravity", store(f.gravity), {"gravity on the free nodes"}},
+        {"air_friction", store(f.air_friction), {"air friction on the free nodes (Eq. 12)"}},
+        {"contact", store(f.contact), {"the rolls\' contact force on free nodes near them (Eq. 13)"}},
+        {"gravity_m_per_s2", store(f.gravity_m_per_s2, at_least(0, "m/s^2")), {"g"}},
+        {"air_viscosity_Pa_s", store(f.air_viscosity_Pa_s, at_least(0, "Pa s")), {"eta, the air\'s dynamic viscosity (Eq. 12)"}},
+        {"contact_radius_factor", store(f.contact_radius_factor, above_up_to(0, 1)), {"the 0.99 of P13: where the contact force starts, as a fraction of the radius"}},
         {"air_gust", [&](const Field& gust) { read_air_gust(gust); }},
     });
 }
@@ -632,23 +688,23 @@ void Loader::read_forces(const Field& section) {
 void Loader::read_air_gust(const Field& section) {
     AirGust& g = scene_.forces.air_gust;
     read_map(section, {
-        {"speed_m_per_s", store(g.speed_m_per_s, at_least(0, "m/s"))},
-        {"direction_deg", store(g.direction_deg, finite("deg"))},
-        {"frequency_Hz", store(g.frequency_Hz, at_least(0, "Hz"))},
-        {"drag_coefficient", store(g.drag_coefficient, at_least(0, ""))},
-        {"air_density_kg_per_m3", store(g.air_density_kg_per_m3, above(0, "kg/m^3"))},
-        {"shape", store(g.shape, kShapes)},
-        {"start_s", store(g.start_s, at_least(0, "s"))},
-        {"duration_s", store(g.duration_s, kDuration)},
-        {"ramp_s", store(g.ramp_s, at_least(0, "s"))},
+        {"speed_m_per_s", store(g.speed_m_per_s, at_least(0, "m/s")), {"the gust\'s air speed (Eq. 16); 0 switches it off"}},
+        {"direction_deg", store(g.direction_deg, finite("deg")), {"the direction the gust blows to, from the x axis"}},
+        {"frequency_Hz", store(g.frequency_Hz, at_least(0, "Hz")), {"its oscillation frequency; 0 is steady"}},
+        {"drag_coefficient", store(g.drag_coefficient, at_least(0, "")), {"the drag coefficient of Eq. 16"}},
+        {"air_density_kg_per_m3", store(g.air_density_kg_per_m3, above(0, "kg/m^3")), {"the air density of Eq. 16"}},
+        {"shape", store(g.shape, kShapes), {"how the gust switches on: step, linear or exponential ramp"}},
+        {"start_s", store(g.start_s, at_least(0, "s")), {"when the gust starts"}},
+        {"duration_s", store(g.duration_s, kDuration), {"how long it blows (.inf: to the end)"}},
+        {"ramp_s", store(g.ramp_s, at_least(0, "s")), {"the ramp time of a linear or exponential shape"}},
     });
 }
 
 void Loader::read_numerics(const Field& section) {
     Numerics& n = scene_.numerics;
     read_map(section, {
-        {"nodes", store(n.nodes, 3, kMaxNodes)},
-        {"integrator", store(n.integrator, kIntegrators)},
+        {"nodes", store(n.nodes, 3, kMaxNodes), {"N, the number of nodes at t = 0 (the free web plus the two on the rolls)"}},
+        {"integrator", store(n.integrator, kIntegrators), {"seulex, rodas, gbs, dop853, rkc or richardson_euler (the paper\'s scheme): docs/integrators.md"}},
         {"macro_step_s",
          [&](const Field& f) {
              const Limits limits = above(0, "s");
@@ -660,43 +716,43 @@ void Loader::read_numerics(const Field& section) {
                  fail(f.where, f.key, "must be auto or " + limits.requirement() + " (got " + describe(f.node) +
                                           "); valid: auto or " + limits.valid());
              }
-         }},
-        {"step_safety", store(n.step_safety, above_up_to(0, 1))},
-        {"extrapolations", store(n.extrapolations, 0, kMaxExtrapolations)},
-        {"rtol", store(n.rtol, strictly_between(0, 1))},
-        {"stages", store(n.stages, 2, 12)},
+         }, {"the paper\'s fixed step (richardson_euler only); auto derives it from the stability limit", "number or auto", "s", "auto", "auto or > 0 s"}},
+        {"step_safety", store(n.step_safety, above_up_to(0, 1)), {"the fraction of the stability limit that auto uses (richardson_euler only)"}},
+        {"extrapolations", store(n.extrapolations, 0, kMaxExtrapolations), {"m, the Richardson extrapolations per step (richardson_euler only)"}},
+        {"rtol", store(n.rtol, strictly_between(0, 1)), {"the adaptive integrators\' relative tolerance: positions to rtol a0, velocities to rtol v2"}},
+        {"stages", store(n.stages, 2, 12), {"tableau lines k_max of gbs or seulex (both choose their order)", "", "", "auto (10 seulex, 4 gbs)"}},
     });
 }
 
 void Loader::read_time(const Field& section) {
     TimeControl& t = scene_.time;
     read_map(section, {
-        {"end_s", store(t.end_s, above(0, "s"))},
-        {"sample_interval_s", store(t.sample_interval_s, above(0, "s"))},
-        {"stop_at_break", store(t.stop_at_break)},
+        {"end_s", store(t.end_s, above(0, "s")), {"the run length"}},
+        {"sample_interval_s", store(t.sample_interval_s, above(0, "s")), {"the spacing of timeseries.csv rows (at most 1e6 rows per run)"}},
+        {"stop_at_break", store(t.stop_at_break), {"stop when eps_max crosses the break strain; false runs on, as the paper\'s curves do"}},
     });
 }
 
 void Loader::read_ensemble(const Field& section) {
     Ensemble& e = scene_.ensemble;
     read_map(section, {
-        {"members", store(e.members, 1, kMaxMembers)},
+        {"members", store(e.members, 1, kMaxMembers), {"K, the members of each case; 1 is a single run"}},
         {"seed",
          [&](const Field& f) {
              const std::optional<long long> v = to_integer(f.node);
              if (!v)
                  fail(f.where, f.key, "must be an integer (got " + describe(f.node) + "); valid: integers, e.g. 1");
              e.seed = *v;
-         }},
-        {"initial_jitter", store(e.initial_jitter, {.lo = 0, .lo_closed = true, .hi = 1e-3, .hi_closed = true, .unit = ""})},
-        {"member", store(e.member, 0, kMaxMembers - 1)},
-        {"stop_at_verdict", store(e.stop_at_verdict)},
+         }, {"the ensemble\'s seed: every member\'s own seed derives from it and the member index", "integer", "", "1", "any integer"}},
+        {"initial_jitter", store(e.initial_jitter, {.lo = 0, .lo_closed = true, .hi = 1e-3, .hi_closed = true, .unit = ""}), {"a relative jitter of the initial positions: a sensitivity probe, not physics (P21)"}},
+        {"member", store(e.member, 0, kMaxMembers - 1), {"run this member alone, byte for byte as in the ensemble; -1 runs them all", "", "", "-1 (all)"}},
+        {"stop_at_verdict", store(e.stop_at_verdict), {"stop a member once its verdict is settled (docs/ensembles.md)"}},
         {"formation",
          [&](const Field& f) {
              FormationNoise& n = e.formation;
              read_map(f, {
-                 {"cv", store(n.cv, {.lo = 0, .lo_closed = true, .hi = 0.5, .hi_closed = true, .unit = ""})},
-                 {"correlation_length_m", store(n.correlation_length_m, above(0, "m"))},
+                 {"cv", store(n.cv, {.lo = 0, .lo_closed = true, .hi = 0.5, .hi_closed = true, .unit = ""}), {"the coefficient of variation of the formation noise (P20)"}},
+                 {"correlation_length_m", store(n.correlation_length_m, above(0, "m")), {"its correlation length along the machine direction"}},
                  {"quantities",
                   [&](const Field& list) {
                       n.grammage = n.youngs_modulus = n.roll1_adhesion = false;
@@ -708,7 +764,7 @@ void Loader::read_ensemble(const Field& section) {
                                         case NoisyQuantity::roll1_adhesion: n.roll1_adhesion = true; break;
                                     }
                                 });
-                  }},
+                  }, {"which properties of the entering web are noisy", "list", "", "[grammage, youngs_modulus, roll1_adhesion]", "a list of grammage, youngs_modulus, roll1_adhesion"}},
              });
          }},
     });
@@ -717,10 +773,10 @@ void Loader::read_ensemble(const Field& section) {
 void Loader::read_verdict(const Field& section) {
     VerdictRules& v = scene_.verdict;
     read_map(section, {
-        {"startup_s", store(v.startup_s, at_least(0, "s"))},
-        {"runaway_phi1_deg", store(v.runaway_phi1_deg, {.lo = -180, .hi = 90, .unit = "deg"})},
-        {"runaway_web_length_m", store(v.runaway_web_length_m, above(0, "m"))},
-        {"settle_window_s", store(v.settle_window_s, above(0, "s"))},
+        {"startup_s", store(v.startup_s, at_least(0, "s")), {"the start-up window left out of the break and runaway tests"}},
+        {"runaway_phi1_deg", store(v.runaway_phi1_deg, {.lo = -180, .hi = 90, .unit = "deg"}), {"a runaway: phi1 below this after the inputs\' last change"}},
+        {"runaway_web_length_m", store(v.runaway_web_length_m, above(0, "m")), {"a runaway: the free web longer than this after the inputs\' last change"}},
+        {"settle_window_s", store(v.settle_window_s, above(0, "s")), {"the window whose first and last fifths must agree for a steady verdict"}},
     });
 }
 
@@ -728,35 +784,35 @@ void Loader::read_movie(const Field& section) {
     MovieOutput& m = scene_.outputs.movie;
     m.enabled = true;  // asking for a movie section means wanting the movie, unless enabled: false
     read_map(section, {
-        {"enabled", store(m.enabled)},
-        {"format", store(m.format, kMovieFormats)},
-        {"fps", store(m.fps, 1, 240)},
-        {"sim_seconds_per_video_second", store(m.sim_seconds_per_video_second, above(0, "s"))},
-        {"start_s", store(m.start_s, at_least(0, "s"))},
-        {"width", store(m.width, 16, 3840)},
-        {"height", store(m.height, 16, 2160)},
-        {"preset", [&](const Field& f) { m.preset = std::string(choice(f, kPresets)); }},
-        {"crf", store(m.crf, 0, 51)},
+        {"enabled", store(m.enabled), {"make the movie: a movie section means yes unless enabled: false", "", "", "false (true in a movie section)"}},
+        {"format", store(m.format, kMovieFormats), {"mp4, png (a frame sequence) or both"}},
+        {"fps", store(m.fps, 1, 240), {"frames per second of video"}},
+        {"sim_seconds_per_video_second", store(m.sim_seconds_per_video_second, above(0, "s")), {"simulated seconds per second of video (0.005: 200x slow motion); at most 1e5 frames"}},
+        {"start_s", store(m.start_s, at_least(0, "s")), {"the simulated time of the first frame"}},
+        {"width", store(m.width, 16, 3840), {"frame width in pixels (even)"}},
+        {"height", store(m.height, 16, 2160), {"frame height in pixels (even)"}},
+        {"preset", [&](const Field& f) { m.preset = std::string(choice(f, kPresets)); }, {"the x264 speed preset", "choice", "", "veryfast", "ultrafast | superfast | veryfast | faster | fast | medium | slow"}},
+        {"crf", store(m.crf, 0, 51), {"x264 quality: lower is better, 0 lossless"}},
     });
 }
 
 void Loader::read_render(const Field& section) {
     RenderOptions& r = scene_.render;
     read_map(section, {
-        {"view", store(r.view, kViews)},
-        {"colormap", [&](const Field& f) { r.colormap = std::string(choice(f, kColormaps)); }},
-        {"strain_min", store(r.strain_min, finite(""))},
-        {"strain_max", store(r.strain_max, finite(""))},
-        {"thickness_exaggeration", store(r.thickness_exaggeration, above(0, ""))},
-        {"node_dots", store(r.node_dots)},
-        {"inset_plot", store(r.inset_plot)},
-        {"labels", store(r.labels)},
-        {"release_marker", store(r.release_marker)},
+        {"view", store(r.view, kViews), {"side (the machine\'s side view) or 3d (a cutaway in perspective)"}},
+        {"colormap", [&](const Field& f) { r.colormap = std::string(choice(f, kColormaps)); }, {"the strain colour scale", "choice", "", "viridis", "viridis | magma | inferno | plasma, each also with _r"}},
+        {"strain_min", store(r.strain_min, finite("")), {"the strain at the bottom of the colour scale"}},
+        {"strain_max", store(r.strain_max, finite("")), {"the strain at the top of the colour scale", "", "", "the break strain"}},
+        {"thickness_exaggeration", store(r.thickness_exaggeration, above(0, "")), {"how much thicker the web is drawn than T"}},
+        {"node_dots", store(r.node_dots), {"draw the nodes"}},
+        {"inset_plot", store(r.inset_plot), {"draw the inset plot of eps_T(t)"}},
+        {"labels", store(r.labels), {"draw the HUD text and labels"}},
+        {"release_marker", store(r.release_marker), {"mark the release point and the phi1 arc"}},
         {"msaa_samples", [&](const Field& f) {
              if (!f.node.IsScalar() || (f.node.Scalar() != "1" && f.node.Scalar() != "4"))
                  fail(f.where, f.key, "must be 1 or 4 (got " + describe(f.node) + "); valid: 1 | 4");
              r.msaa_samples = f.node.Scalar() == "1" ? 1 : 4;
-         }},
+         }, {"multisample antialiasing samples", "choice", "", "4", "1 | 4"}},
         {"zoom_box_m",
          [&](const Field& list) {
              std::vector<double> v;
@@ -766,7 +822,7 @@ void Loader::read_render(const Field& section) {
                  fail(list.where, list.key, "must be [x0, y0, x1, y1]; valid: four numbers in m with x0 < x1 and y0 < y1");
              r.has_zoom_box = true;
              std::copy(v.begin(), v.end(), r.zoom_box_m);
-         }},
+         }, {"show this box instead of the automatic framing", "list", "m", "automatic", "[x0, y0, x1, y1] with x0 < x1, y0 < y1"}},
     });
 }
 
@@ -779,26 +835,26 @@ void Loader::read_outputs(const Field& section) {
                        [&](const Field& item) {
                            scene_.outputs.snapshot_times_s.push_back(number(item, at_least(0, "s")));
                        });
-         }},
-        {"snapshot_width", store(scene_.outputs.snapshot_width, 16, 3840)},
-        {"snapshot_height", store(scene_.outputs.snapshot_height, 16, 2160)},
+         }, {"simulated times of snapshot PNGs", "list", "s", "[]", "times in [0, time.end_s] s, at most 1000"}},
+        {"snapshot_width", store(scene_.outputs.snapshot_width, 16, 3840), {"snapshot width in pixels (even)"}},
+        {"snapshot_height", store(scene_.outputs.snapshot_height, 16, 2160), {"snapshot height in pixels (even)"}},
         {"profiles_at_s",
          [&](const Field& list) {
              read_list(list, "a sequence of times", "a sequence of times in [0, time.end_s] s, e.g. [0.1, 0.5]",
                        [&](const Field& item) {
                            scene_.outputs.profile_times_s.push_back(number(item, at_least(0, "s")));
                        });
-         }},
+         }, {"simulated times of the profile CSVs along the web", "list", "s", "[]", "times in [0, time.end_s] s, at most 10000"}},
     });
 }
 
 void Loader::read_buckling(const Field& section) {
     Buckling& b = scene_.buckling;
     read_map(section, {
-        {"compression", store(b.compression, strictly_between(0, 1))},
-        {"nodes", store(b.nodes, 3, kMaxNodes, /*odd=*/true)},  // odd: the buckle is read at a centre node
-        {"length_m", store(b.length_m, above(0, "m"))},
-        {"residual_N", store(b.residual_N, above(0, "N"))},
+        {"compression", store(b.compression, strictly_between(0, 1)), {"the beam\'s end-to-end compression (P19)"}},
+        {"nodes", store(b.nodes, 3, kMaxNodes, /*odd=*/true), {"the beam\'s nodes (odd: the buckle is read at the centre node)"}},  // odd: the buckle is read at a centre node
+        {"length_m", store(b.length_m, above(0, "m")), {"the beam\'s length"}},
+        {"residual_N", store(b.residual_N, above(0, "N")), {"the Newton solve\'s force residual to reach"}},
     });
 }
 
@@ -806,13 +862,13 @@ void Loader::read_perturbation(const Field& item) {
     Perturbation p;
     std::optional<Field> value;  // its range depends on the quantity, which may come later in the map
     read_map(item, {
-        {"quantity", store(p.quantity, kQuantities)},
-        {"shape", store(p.shape, kShapes)},
-        {"start_s", store(p.start_s, at_least(0, "s"))},
-        {"duration_s", store(p.duration_s, kDuration)},
-        {"ramp_s", store(p.ramp_s, at_least(0, "s"))},
-        {"factor", store(p.factor, kFactor)},
-        {"value", [&](const Field& f) { value = f; }},
+        {"quantity", store(p.quantity, kQuantities), {"what changes: youngs_modulus, grammage, viscosity, adhesion_roll1 (of the entering web), draw or machine_speed", "", "", "required"}},
+        {"shape", store(p.shape, kShapes), {"step, or a linear or exponential ramp on and off"}},
+        {"start_s", store(p.start_s, at_least(0, "s")), {"when the change starts"}},
+        {"duration_s", store(p.duration_s, kDuration), {"how long it lasts, from its start to the start of its ramp back (.inf: to the end)", "number", "s", "required", "> 0 s or .inf"}},
+        {"ramp_s", store(p.ramp_s, at_least(0, "s")), {"the ramp time of a linear or exponential shape"}},
+        {"factor", store(p.factor, kFactor), {"the changed value relative to nominal (one of factor and value)", "number", "", "required (or value)", "> 0"}},
+        {"value", [&](const Field& f) { value = f; }, {"the changed value itself, for draw and machine_speed (one of factor and value)", "number", "draw, or m/min", "required (or factor)", "> -1 for draw, > 0 m/min"}},
     });
     const auto has = [&](std::string_view name) { return given_.contains(child_of(item.key, name)); };
 
@@ -1013,6 +1069,14 @@ void Loader::check_relations() {
     }
 }
 
+std::vector<KeyReference> Loader::reference() {
+    std::vector<KeyReference> out;
+    reference_ = &out;
+    read_scene(Field{YAML::Node(), "", Where{}});
+    reference_ = nullptr;
+    return out;
+}
+
 Scene Loader::load(const std::vector<std::string>& overrides) {
     YAML::Node root = parse_file();
     // A document that is not a map is reported by read_scene; overrides need a map to go into.
@@ -1033,5 +1097,7 @@ Scene Loader::load(const std::vector<std::string>& overrides) {
 Scene load_scene(const std::string& path, const std::vector<std::string>& set_overrides) {
     return Loader(path).load(set_overrides);
 }
+
+std::vector<KeyReference> scene_key_reference() { return Loader("(reference)").reference(); }
 
 }  // namespace opendraw

@@ -38,4 +38,16 @@ struct SceneError : std::runtime_error {
 // defaults of scene.hpp, validates and converts to SI.
 Scene load_scene(const std::string& path, const std::vector<std::string>& set_overrides = {});
 
+// One key of the scene reference, walked from the loader's own key lists (`opendraw keys`,
+// docs/scene-keys.md): a list entry's keys appear under `<list>.N`.
+struct KeyReference {
+    std::string key;            // dotted path, e.g. "machine.speed_m_per_min"
+    std::string type;           // number, integer, bool, choice, text, list
+    std::string unit;           // as the file writes it (m/min for the speed), empty if none
+    std::string default_value;  // as the file would write it
+    std::string valid;          // the range or the choices, in the words of the error messages
+    std::string meaning;        // one line
+};
+std::vector<KeyReference> scene_key_reference();
+
 }  // namespace opendraw
