@@ -1,5 +1,7 @@
 #include "model/open_draw_system.hpp"
 
+#include "model/force_terms.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -66,19 +68,13 @@ void OpenDrawSystem::derivative(double t, const Eigen::VectorXd& y, Eigen::Vecto
     const Model& m = model_;
     const int n = n_, k = n - 2;
     unpack(t, y);
-    add_chain_forces(frame_, 0);
-    // The terms below act on free nodes only, so the end nodes' forces (P14) are complete here:
-    // event_margin_at() relies on it.
+    add_chain_forces(frame_, 0, t);
+    // The other terms act on free nodes only, so the end nodes' forces (P14) are complete after
+    // the chain terms: event_margin_at() relies on it.
     const double v2 = m.v2_at(t);
-    if (m.air_friction) add_air_friction(frame_, m.air_friction_N_per_m_per_speed * v2);
-    if (const double amplitude = gust_amplitude_N(t); amplitude != 0.0) {
-        const double dir = m.gust.direction_deg * std::numbers::pi / 180.0;
-        add_air_gust(frame_, amplitude, std::cos(dir), std::sin(dir));
-    }
-    if (m.contact) {
-        add_roll_contact(frame_, 0.0, 0.0, m.r1, m.contact_A1, m.contact_radius_factor);
-        add_roll_contact(frame_, m.L, 0.0, m.r2, m.contact_A2, m.contact_radius_factor);
-    }
+    const ForceInputs in = force_inputs(t, 0);
+    for (const ForceTerm& term : force_terms())
+        if (!term.acts_on_end_nodes && term.enabled(m, in)) term.add(in, frame_);
 
     const PackedLayout lay{k};
     dydt.resize(lay.dim());
@@ -104,15 +100,24 @@ WebFrame OpenDrawSystem::sub_frame(int first, int count) const {
     return f;
 }
 
-void OpenDrawSystem::add_chain_forces(const WebFrame& f, int first) {
-    const Model& m = model_;
+ForceInputs OpenDrawSystem::force_inputs(double t, int first) const {
+    return {model_,
+            model_.v2_at(t),
+            gust_amplitude_N(t),
+            bond_stiffness_.data() + first,
+            bond_damping_.data() + first,
+            kappa_num_.data() + first,
+            viscous_bend_.data() + first,
+            mass_.data() + first};
+}
+
+void OpenDrawSystem::add_chain_forces(const WebFrame& f, int first, double t) {
     std::fill_n(f.fx, f.n, 0.0);
     std::fill_n(f.fy, f.n, 0.0);
     compute_bond_geometry(f);
-    add_kelvin_voigt(f, bond_stiffness_.data() + first, bond_damping_.data() + first, m.a0);
-    if (m.bending || m.viscous_bending)
-        add_bending(f, kappa_num_.data() + first, viscous_bend_.data() + first, m.bending, m.viscous_bending);
-    if (m.gravity) add_gravity(f, mass_.data() + first, m.gravity_x, m.gravity_y, 0, f.n);
+    const ForceInputs in = force_inputs(t, first);
+    for (const ForceTerm& term : force_terms())
+        if (term.acts_on_end_nodes && term.enabled(model_, in)) term.add(in, f);
 }
 
 double OpenDrawSystem::event_margin_at(double t, const Eigen::VectorXd& y, Eigen::VectorXd& work) {
@@ -121,8 +126,8 @@ double OpenDrawSystem::event_margin_at(double t, const Eigen::VectorXd& y, Eigen
     unpack(t, y);
     // Kelvin-Voigt and bending reach an end node through its bond and its neighbour's moment only
     // (M_end = 0): a three-node frame gives it the forces of the whole web.
-    add_chain_forces(sub_frame(0, 3), 0);
-    add_chain_forces(sub_frame(n - 3, 3), n - 3);
+    add_chain_forces(sub_frame(0, 3), 0, t);
+    add_chain_forces(sub_frame(n - 3, 3), n - 3, t);
     probe_events(t, y);
     return event_margin();
 }
@@ -145,18 +150,9 @@ bool OpenDrawSystem::second_order_jacobian(double t, const Eigen::VectorXd& y, B
     compute_bond_geometry(frame_);
     ForceJacobian& J = jacobian_;
     J.reset(n);
-    add_kelvin_voigt_jacobian(frame_, bond_stiffness_.data(), bond_damping_.data(), m.a0, J);
-    if (m.bending || m.viscous_bending)
-        add_bending_jacobian(frame_, kappa_num_.data(), viscous_bend_.data(), m.bending, m.viscous_bending, J);
-    if (m.air_friction) add_air_friction_jacobian(frame_, m.air_friction_N_per_m_per_speed * m.v2_at(t), J);
-    if (const double amplitude = gust_amplitude_N(t); amplitude != 0.0) {
-        const double dir = m.gust.direction_deg * std::numbers::pi / 180.0;
-        add_air_gust_jacobian(frame_, amplitude, std::cos(dir), std::sin(dir), J);
-    }
-    if (m.contact) {
-        add_roll_contact_jacobian(frame_, 0.0, 0.0, m.r1, m.contact_A1, m.contact_radius_factor, J);
-        add_roll_contact_jacobian(frame_, m.L, 0.0, m.r2, m.contact_A2, m.contact_radius_factor, J);
-    }
+    const ForceInputs in = force_inputs(t, 0);
+    for (const ForceTerm& term : force_terms())
+        if (term.add_jacobian && term.enabled(m, in)) term.add_jacobian(in, frame_, J);
     // Free nodes 1..k are unknowns 2(i-1), 2(i-1)+1 (second_order_structure()); a = F / m.
     const int dim = 2 * k, reach = ForceJacobian::kReach;
     for (BandMatrix* B : {&K, &C})

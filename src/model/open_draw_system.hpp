@@ -7,6 +7,7 @@
 #include "forces/force_jacobian.hpp"
 #include "forces/web_frame.hpp"
 #include "integrate/ode_system.hpp"
+#include "model/force_terms.hpp"
 #include "model/model.hpp"
 #include "model/web_state.hpp"
 
@@ -75,7 +76,8 @@ private:
     WebFrame sub_frame(int first, int count) const;
     // A frame's forces (nodes first .. first + f.n - 1) zeroed, then its bond geometry and the
     // terms that act on the end nodes too: Kelvin-Voigt, bending, gravity (P14's sum).
-    void add_chain_forces(const WebFrame& f, int first);
+    void add_chain_forces(const WebFrame& f, int first, double t);
+    ForceInputs force_inputs(double t, int first) const;
     // P12's amplitude at t (0 when the gust is off or outside its envelope).
     double gust_amplitude_N(double t) const;
 
