@@ -6,8 +6,8 @@
 namespace opendraw {
 
 bool BandedJacobian::update_structure(const OdeSystem& sys, const Eigen::VectorXd& y, const char* stepper) {
-    // Only a new layout can bring a new structure (OdeSystem): asking every step built the web's
-    // index lists anew each time (about 1 % of the samples of 0.1 s of (b) at N = 160).
+    // Only a new layout can bring a new structure (OdeSystem): asking every step would build the
+    // web's index lists anew each time.
     if (y.size() == dim_) return false;
     dim_ = y.size();
     SecondOrderStructure s = sys.second_order_structure();

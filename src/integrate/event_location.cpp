@@ -69,9 +69,8 @@ RefinedEvent refine_event_by_steps(double H, double s_guess, double slope,
     double a = 0.0, b = s_end;  // the margin is <= 0 at a and > 0 at b
     bool kept = false;
     double s = std::clamp(s_guess, s_tol, s_end), s_prev = 0.0, g_prev = 0.0;
-    // Most crossings take 1-4 iterations; a flat one (a near-tangential touch) converges only
-    // linearly and took up to 32 on (b) at N = 160. The cap is a guard, not a tolerance: 8 left
-    // 0.3 % of the events there up to 1.8 us late.
+    // Most crossings take a few iterations; a flat one (a near-tangential touch) converges only
+    // linearly. The cap is a guard, not a tolerance (docs/results/integrators-record.md).
     constexpr int kMaxIterations = 60;
     for (int it = 0; it < kMaxIterations; ++it) {
         const double g = margin_after_step(s);

@@ -15,23 +15,19 @@ namespace {
 // Step-size factors: h_j = H * kSafe2 * (kSafe1 / err_j)^(1/j), within [0.2, 4] H (SEULEX's bounds).
 constexpr double kSafe1 = 0.8, kSafe2 = 0.93, kFacMin = 0.2, kFacMax = 4.0;
 // Cost of one line's banded factorization and of one substep's solve (with the K product), in
-// derivative calls: measured on the web at N = 40 and N = 160 (1.3-1.6 and 1.0-1.4), rounded.
+// derivative calls, as measured on the web (docs/results/integrators-record.md).
 constexpr double kFactorCost = 1.5, kSolveCost = 1.2;
 // A Jacobian, in derivative calls (the web's analytic one is about 5; the differenced one 24):
 // a fixed cost per step, which favours the higher lines a little.
 constexpr double kJacobianCost = 5.0;
-// An event's crossing is sought until the margin past it is within this share of rtol (the
-// margins are relative, and the state is accurate to rtol): on (b) at N = 160 and rtol 1e-6 that
-// took the refinement from 2.86 to 2.09 iterations per event and 6 % of the derivative calls,
-// with every error of (b) at N = 40 and 160, rtol 1e-6 to 1e-8, within 2 % of resolving the
-// crossing to 1e-13 s (at 10 rtol the attach times at rtol 1e-6 came up to 2.2x further off).
+// An event's crossing is sought until the margin past it is within this share of rtol: the
+// margins are relative and the state is accurate to rtol, so resolving it further buys nothing
+// (docs/results/integrators-record.md has the measurement).
 constexpr double kEventMarginShare = 0.1;
 // A refinement step within this share of the length that the lines from its start were last
 // factored for keeps their factors: a W-method with W = (1 +- 0.01) J, whose lines keep the
-// extrapolation's expansion (one W for all lines) and are near L-stable. On (b) at N = 160
-// (0.1 s, rtol 1e-6) that made seulex 2-3 % faster in alternating runs with every error of
-// rtol 1e-6 to 1e-8 within 1 %; at 5 % and 20 % the attach times at rtol 1e-8 came 1.3x and 7.5x
-// further off.
+// extrapolation's expansion (one W for all lines) and are near L-stable. A wider share moved the
+// attach times (docs/results/integrators-record.md).
 constexpr double kMatrixReuse = 0.01;
 
 }  // namespace

@@ -261,9 +261,8 @@ double OpenDrawSystem::event_margin() const {
 
 double OpenDrawSystem::max_step_s() const {
     // P14's margin, node 0's normal force against its adhesion, is not monotone over a release
-    // interval at fine webs: with seulex's 100 us steps at N = 160 (1.25 intervals) a release was
-    // found 6 us late, 0.01 deg in phi1. With steps of at most an eighth of the interval its errors
-    // on (b) were those of short steps (7.6e-9 in eps_T at rtol 1e-8), and its run no slower.
+    // interval at fine webs, so a longer step can pass over two crossings and find a release late
+    // (docs/results/integrators-record.md).
     return model_.a0 / (8.0 * model_.speed_m_per_s);
 }
 
