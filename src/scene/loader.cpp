@@ -3,6 +3,8 @@
 #include "scene/loader.hpp"
 
 #include "scene/input_file.hpp"
+#include "scene/key_words.hpp"
+#include "scene/yaml_values.hpp"
 #include "scene/yaml_documents.hpp"
 
 #include "model/model.hpp"
@@ -115,29 +117,6 @@ struct Key {
     Doc doc = {};
 };
 
-// 12 significant digits: a sum such as 0.65 + 0.675 prints as 1.325, not 1.3250000000000002.
-std::string format(double v) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.12g", v);
-    return buffer;
-}
-
-std::string join(const std::vector<std::string_view>& words, std::string_view separator) {
-    std::string out;
-    for (std::string_view word : words) {
-        if (!out.empty()) out += separator;
-        out += word;
-    }
-    return out;
-}
-
-template <class E, std::size_t N>
-std::vector<std::string_view> names(const std::pair<std::string_view, E> (&options)[N]) {
-    std::vector<std::string_view> out;
-    for (const auto& option : options) out.push_back(option.first);
-    return out;
-}
-
 // The range a number must lie in, with its unit, in the words the messages use.
 struct Limits {
     double lo = -kInf;
@@ -187,102 +166,6 @@ constexpr Limits or_inf(Limits limits) {
 
 constexpr Limits kDuration = or_inf(above(0, "s"));
 constexpr Limits kFactor = above(0, "(relative to nominal)");
-
-// Scalars in messages: "'abc'", "quoted string '1400'" (a string in YAML, not a number), "a map".
-std::string describe(const YAML::Node& node) {
-    switch (node.Type()) {
-        case YAML::NodeType::Map: return "a map";
-        case YAML::NodeType::Sequence: return "a sequence";
-        case YAML::NodeType::Scalar: {
-            std::string text = node.Scalar();
-            if (text.size() > 40) text = text.substr(0, 37) + "...";
-            return (node.Tag() == "!" ? "quoted string '" : "'") + text + "'";
-        }
-        default: return "an empty value";
-    }
-}
-
-// yaml-cpp tags plain scalars "?" and quoted ones "!"; only plain scalars are numbers or booleans.
-bool is_plain(const YAML::Node& node) { return node.IsScalar() && node.Tag() == "?"; }
-
-// A YAML 1.2 core-schema float (".inf", ".nan", "1.5e-3", ...), or nothing for any other text.
-std::optional<double> to_double(const YAML::Node& node) {
-    if (!is_plain(node)) return std::nullopt;
-    std::string_view s = node.Scalar();
-    double sign = 1.0;
-    if (!s.empty() && (s[0] == '+' || s[0] == '-')) {
-        sign = s[0] == '-' ? -1.0 : 1.0;
-        s.remove_prefix(1);
-    }
-    if (s == ".inf" || s == ".Inf" || s == ".INF") return sign * kInf;
-    if (s == ".nan" || s == ".NaN" || s == ".NAN") return kNaN;
-    // from_chars also reads "inf" and "nan", which YAML treats as strings.
-    if (s.empty() || !(std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '.')) return std::nullopt;
-    double v = 0.0;
-    const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (end != s.data() + s.size() || error == std::errc::invalid_argument) return std::nullopt;
-    if (error == std::errc::result_out_of_range) return kNaN;  // 1e999: reported as not finite
-    return sign * v;
-}
-
-std::optional<long long> to_integer(const YAML::Node& node) {
-    if (!is_plain(node)) return std::nullopt;
-    std::string_view s = node.Scalar();
-    if (s.size() > 1 && s[0] == '+' && std::isdigit(static_cast<unsigned char>(s[1]))) s.remove_prefix(1);
-    long long v = 0;
-    const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (s.empty() || error != std::errc{} || end != s.data() + s.size()) return std::nullopt;
-    return v;
-}
-
-std::optional<std::size_t> to_index(std::string_view s) {
-    std::size_t v = 0;
-    const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (s.empty() || error != std::errc{} || end != s.data() + s.size()) return std::nullopt;
-    return v;
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    std::iota(row.begin(), row.end(), std::size_t{0});
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i + 1;
-        for (std::size_t j = 0; j < b.size(); ++j) {
-            const std::size_t above_left = row[j + 1];
-            row[j + 1] = std::min({row[j + 1] + 1, row[j] + 1, diagonal + (a[i] != b[j] ? 1 : 0)});
-            diagonal = above_left;
-        }
-    }
-    return row[b.size()];
-}
-
-// "did you mean 'x'?" for a near miss; otherwise every valid word, so the user still learns them.
-std::string did_you_mean(std::string_view word, const std::vector<std::string_view>& valid,
-                         std::string_view separator) {
-    std::string_view best;
-    std::size_t best_distance = std::numeric_limits<std::size_t>::max();
-    for (std::string_view candidate : valid) {
-        const std::size_t d = edit_distance(word, candidate);
-        if (d < best_distance) {
-            best = candidate;
-            best_distance = d;
-        }
-    }
-    // The list always follows, so that every error line ends in "; valid: ...".
-    if (best_distance <= std::max<std::size_t>(2, word.size() / 3))
-        return "did you mean '" + std::string(best) + "'; valid: " + join(valid, separator);
-    return "valid: " + join(valid, separator);
-}
-
-std::string parent_of(const std::string& key) {
-    const std::size_t dot = key.rfind('.');
-    return dot == std::string::npos ? "" : key.substr(0, dot);
-}
-
-std::string child_of(const std::string& key, std::string_view name) {
-    return key.empty() ? std::string(name) : key + "." + std::string(name);
-}
 
 std::string ramp_needed(double ramp_s) {
     return "must be > 0 for shape linear or exponential (got " + format(ramp_s) + " s); valid: > 0 s";

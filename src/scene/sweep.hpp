@@ -3,6 +3,8 @@
 #pragma once
 
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace opendraw {
@@ -21,6 +23,15 @@ enum class SweepPlotKind {
     versus,   // one point per run: y against a swept key, one panel per y
     profile,  // a profile quantity along the web, one panel per run, with the continuum law P18
     map,      // status over two swept keys as a coloured map
+};
+
+// The plot kinds by the name a sweep file gives them: the one list the loader and its messages
+// use.
+inline constexpr std::pair<std::string_view, SweepPlotKind> kSweepPlotKinds[] = {
+    {"overlay", SweepPlotKind::overlay},
+    {"versus", SweepPlotKind::versus},
+    {"profile", SweepPlotKind::profile},
+    {"map", SweepPlotKind::map},
 };
 
 struct SweepPlot {

@@ -16,7 +16,9 @@
 #include <thread>
 
 #include "scene/input_file.hpp"
+#include "scene/key_words.hpp"
 #include "scene/yaml_documents.hpp"
+#include "scene/yaml_values.hpp"
 #include "scene/loader.hpp"
 
 namespace opendraw {
@@ -24,14 +26,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::string_view kKinds[] = {"overlay", "versus", "profile", "map"};
 constexpr std::string_view kQuantities[] = {"strain", "strain_rate", "curvature"};
 constexpr int kMaxRuns = 100000;
 
 std::string join(const auto& words, std::string_view sep) {
-    std::string out;
-    for (const auto& w : words) out += (out.empty() ? "" : std::string(sep)) + std::string(w);
-    return out;
+    return opendraw::join(std::vector<std::string_view>(std::begin(words), std::end(words)), sep);
 }
 
 class SweepReader {
@@ -70,7 +69,7 @@ public:
             const std::string name = entry.first.Scalar();
             const std::string key = where.empty() ? name : where + "." + name;
             if (std::find(valid.begin(), valid.end(), name) == valid.end())
-                fail(entry.first, key, "unknown key; valid: " + join(valid, ", "));
+                fail(entry.first, key, "unknown key; " + did_you_mean(name, std::vector<std::string_view>(valid), ", "));
             if (!seen.insert(name).second) fail(entry.first, key, "duplicate key; valid: each key once");
             read(key, entry.second);
         }
@@ -98,11 +97,8 @@ public:
     }
 
     double number(const YAML::Node& node, const std::string& key, double lo) const {
-        try {
-            const double v = node.as<double>();
-            if (std::isfinite(v) && v >= lo) return v;
-        } catch (const YAML::Exception&) {
-        }
+        // YAML 1.2 numbers, as the scene loader reads them ("inf" or a quoted "1" are not).
+        if (const std::optional<double> v = to_double(node); v && std::isfinite(*v) && *v >= lo) return *v;
         char bound[32];
         std::snprintf(bound, sizeof bound, "%g", lo);
         fail(node, key, std::string("must be a finite number >= ") + bound + "; valid: >= " + bound);
@@ -128,9 +124,12 @@ public:
                 else if (leaf == "smooth_s") p.smooth_s = number(v, k, 0);
                 else p.t_max_s = number(v, k, 0);
             });
-        const auto kind_it = std::find(std::begin(kKinds), std::end(kKinds), kind);
-        if (kind_it == std::end(kKinds)) fail(node, key + ".kind", "unknown or missing plot kind '" + kind + "'; valid: " + join(kKinds, " | "));
-        p.kind = static_cast<SweepPlotKind>(kind_it - std::begin(kKinds));
+        const auto kind_it = std::find_if(std::begin(kSweepPlotKinds), std::end(kSweepPlotKinds),
+                                          [&](const auto& k) { return k.first == kind; });
+        if (kind_it == std::end(kSweepPlotKinds))
+            fail(node, key + ".kind",
+                 "unknown or missing plot kind '" + kind + "'; valid: " + opendraw::join(names(kSweepPlotKinds), " | "));
+        p.kind = kind_it->second;
         if (p.name.empty()) fail(node, key + ".name", "missing; valid: a file stem such as fig13_eps_T");
         if (!is_valid_name(p.name))
             fail(node["name"], key + ".name", "'" + p.name + "' is not a valid file name; valid: " + std::string(kNameRule));
