@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "model/continuum_law.hpp"
 #include "model/model.hpp"
 #include "sim/simulation.hpp"
 
@@ -92,12 +93,6 @@ inline Scene fig8_scene(int nodes, IntegratorKind integrator = IntegratorKind::r
     return s;
 }
 
-// P18 strain and its material rate v1 d(eps)/dx (the paper's Fig 9 form, k (v2 - v1) e^{-kx} / ...).
-struct Continuum {
-    double k, draw, length, v1, v2;
-    double strain(double x) const { return draw * (1 - std::exp(-k * x)) / (1 - std::exp(-k * length)); }
-    double rate(double x) const { return k * (v2 - v1) * std::exp(-k * x) / (1 - std::exp(-k * length)); }
-};
 
 // The checks on any steady-state scene that runs to 1 s (averages over 0.5-1 s).
 inline void check_fig8_steady_state(const Scene& scene) {
@@ -109,7 +104,7 @@ inline void check_fig8_steady_state(const Scene& scene) {
 
     const double v2 = model.speed_m_per_s, v1 = v2 / (1 + model.draw);
     const double k = (model.youngs_modulus_Pa / model.density_kg_per_m3 - v2 * v2) / (model.viscosity_m2_per_s * v2);
-    const Continuum c{k, model.draw, avg.mean_length(), v1, v2};
+    const ContinuumLaw c = ContinuumLaw::of(scene, avg.mean_length());  // P18
     std::printf("N=%d: %ld steps, %.1f s wall; mean eps_T %.6f, mean web length %.4f m, k = %.2f 1/m\n", nodes,
                 r.steps, r.wall_s, avg.mean_eps_T(), avg.mean_length(), k);
 
@@ -124,19 +119,19 @@ inline void check_fig8_steady_state(const Scene& scene) {
         const double x = i * avg.dx();
         const double err = std::abs(avg.strain_at(i) - c.strain(x));
         if (err > worst) worst = err, worst_x = x;
-        const double rate_err = std::abs(avg.rate_at(i) - c.rate(x));
+        const double rate_err = std::abs(avg.rate_at(i) - c.strain_rate_per_s(x));
         if (rate_err > worst_rate) worst_rate = rate_err, worst_rate_x = x;
         ++compared;
     }
     std::printf("N=%d: strain vs P18 at %d points: max |diff| %.2e at x = %.4f m\n", nodes, compared, worst, worst_x);
     std::printf("N=%d: strain rate vs continuum: max |diff| %.3f 1/s at x = %.4f m (peak rate %.2f 1/s, %.1f%%)\n",
-                nodes, worst_rate, worst_rate_x, c.rate(0), 100 * worst_rate / c.rate(0));
+                nodes, worst_rate, worst_rate_x, c.strain_rate_per_s(0), 100 * worst_rate / c.strain_rate_per_s(0));
     EXPECT_GT(compared, 300);
     EXPECT_LT(worst, 6e-4);
     // Strain-rate tolerance: the continuum form takes the material speed as v1 where it is
     // v1 (1 + eps), a relative error up to the draw; linear interpolation between bond midpoints
     // adds (k a0)^2 / 8 of the peak (second derivative of k e^{-kx} times a0^2 / 8).
-    const double rate_tolerance = (model.draw + std::pow(k * model.a0, 2) / 8.0) * c.rate(0);
+    const double rate_tolerance = (model.draw + std::pow(k * model.a0, 2) / 8.0) * c.strain_rate_per_s(0);
     std::printf("N=%d: strain-rate tolerance %.3f 1/s\n", nodes, rate_tolerance);
     EXPECT_LT(worst_rate, rate_tolerance);
 

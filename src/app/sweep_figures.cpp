@@ -1,5 +1,7 @@
 #include "app/sweep_figures.hpp"
 
+#include "model/continuum_law.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -368,10 +370,9 @@ plot::Figure profile(const SweepPlot& p, const Sweep& sweep, const fs::path& dir
         model.colour = 0;
         model.marker_size_pt = 4;
         // P18 on the profile's own free length (the last bond's far end).
-        const double v2 = sc.machine.speed_m_per_s, v1 = v2 / (1 + sc.machine.draw);
-        const double k = (sc.web.youngs_modulus_Pa / sc.web.density_kg_per_m3 - v2 * v2) / (sc.web.viscosity_m2_per_s * v2);
         const std::vector<double> s = model.x;
         const double length = s.empty() ? 0 : s.back() + (s.size() > 1 ? 0.5 * (s.back() - s[s.size() - 2]) : 0);
+        const ContinuumLaw continuum = ContinuumLaw::of(sc, length);
         if (p.quantity != "curvature" && length > 0) {
             plot::Series law;
             law.label = "continuum law P18";
@@ -384,10 +385,8 @@ plot::Figure profile(const SweepPlot& p, const Sweep& sweep, const fs::path& dir
             const int points = sc.numerics.nodes > 60 ? 40 : 200;
             for (int i = 0; i <= points; ++i) {
                 const double x = length * i / points;
-                const double denom = 1 - std::exp(-k * length);
                 law.x.push_back(x);
-                law.y.push_back(p.quantity == "strain" ? 100 * sc.machine.draw * (1 - std::exp(-k * x)) / denom
-                                                       : k * (v2 - v1) * std::exp(-k * x) / denom);
+                law.y.push_back(p.quantity == "strain" ? continuum.strain_percent(x) : continuum.strain_rate_per_s(x));
             }
             panel.series.push_back(std::move(law));
         }
