@@ -23,7 +23,7 @@ RenderSettings render_settings_for(const Scene& scene, int width, int height) {
     s.width = width;
     s.height = height;
     s.msaa = r.msaa_samples;
-    s.view = r.view == RenderView::side ? ViewKind::side : ViewKind::perspective;
+    s.view = r.view;
     s.colormap = r.colormap;
     s.strain_min = r.strain_min;
     s.strain_max = r.strain_max < 0 ? scene.web.break_strain : r.strain_max;

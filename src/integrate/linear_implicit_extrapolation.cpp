@@ -443,7 +443,7 @@ Stepper::Result LinearImplicitExtrapolation::step(OdeSystem& sys, double t, Eige
             if (!opt_.fixed_order) k_ = k_new;
             H = std::min(hh_[k_new], 0.9 * H);
         }
-        if (H < 1e-14) throw std::runtime_error("linear implicit extrapolation: step size underflow");
+        if (H < 1e-14) throw std::runtime_error("seulex: step size underflow");
     }
 }
 

@@ -3,6 +3,8 @@
 // an inset plot of eps_T(t). It receives snapshots only and never calls into the physics.
 #pragma once
 
+#include "render/view_kind.hpp"
+
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,7 +23,6 @@ struct RenderGeometry {
     double thickness_m = 1e-4, width_m = 8.6;
 };
 
-enum class ViewKind { side, perspective };
 
 struct RenderSettings {
     int width = 1280, height = 720, msaa = 4;

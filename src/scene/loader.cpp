@@ -71,7 +71,7 @@ constexpr std::pair<std::string_view, NoisyQuantity> kNoisyQuantities[] = {
 constexpr int kMaxMembers = 100000;
 constexpr std::pair<std::string_view, MovieFormat> kMovieFormats[] = {
     {"mp4", MovieFormat::mp4}, {"png", MovieFormat::png}, {"both", MovieFormat::both}};
-constexpr std::pair<std::string_view, RenderView> kViews[] = {{"side", RenderView::side}, {"3d", RenderView::perspective}};
+constexpr std::pair<std::string_view, ViewKind> kViews[] = {{"side", ViewKind::side}, {"3d", ViewKind::three_d}};
 constexpr std::pair<std::string_view, std::string_view> kColormaps[] = {
     {"viridis", "viridis"}, {"magma", "magma"}, {"inferno", "inferno"}, {"plasma", "plasma"},
     {"viridis_r", "viridis_r"}, {"magma_r", "magma_r"}, {"inferno_r", "inferno_r"}, {"plasma_r", "plasma_r"}};

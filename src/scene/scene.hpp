@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "render/view_kind.hpp"
+
 namespace opendraw {
 
 enum class Experiment { open_draw, buckling };
@@ -135,11 +137,10 @@ struct Outputs {
     bool any_image() const { return movie.enabled || !snapshot_times_s.empty(); }
 };
 
-enum class RenderView { side, perspective };
 
 // How pictures look (renderer settings that belong to the scene).
 struct RenderOptions {
-    RenderView view = RenderView::side;
+    ViewKind view = ViewKind::side;
     std::string colormap = "viridis";
     double strain_min = 0.0;
     double strain_max = -1.0;  // < 0: the break strain
