@@ -44,6 +44,7 @@ option(OPENDRAW_FUZZ "Build the libFuzzer targets of fuzz/ (clang)" OFF)
 if(OPENDRAW_SANITIZE OR OPENDRAW_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(OPENDRAW_SANITIZED=1)  # tests with wall-time watchdogs allow for the slowdown
 endif()
 if(OPENDRAW_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)

@@ -32,7 +32,13 @@ namespace {
 
 constexpr int kCasesPerShard = 25;
 constexpr int kShards = 12;
-constexpr double kWallBudgetS = 20.0;  // cases take 0.01-2 s; a case past this is a hang
+// Cases take 0.01-2 s in a Release build; a case past this is a hang. Sanitizer builds run
+// the same cases about ten times slower.
+#ifdef OPENDRAW_SANITIZED
+constexpr double kWallBudgetS = 200.0;
+#else
+constexpr double kWallBudgetS = 20.0;
+#endif
 
 // Every value must be finite (a NaN or an inf in a CSV is a defect).
 struct FiniteCheck final : Observer {
