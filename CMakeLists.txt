@@ -88,10 +88,15 @@ target_compile_definitions(opendraw_tests PRIVATE
 add_dependencies(opendraw_tests opendraw)
 gtest_discover_tests(opendraw_tests PROPERTIES LABELS fast DISCOVERY_TIMEOUT 60)
 
+# The other labels, one executable each from tests/<label>_*.cpp: "stress" (the stability grid
+# of N, nu and speed, and steps past the limit) and "fuzz" (the physics fuzz: random valid
+# parameter sets under every integrator) are in the default suite with "medium"; "long" is not.
 # COST: start the longer tests first so they overlap the shorter ones under ctest -j.
 set(OPENDRAW_COST_medium 10000)
 set(OPENDRAW_COST_long 20000)
-foreach(kind medium long)
+set(OPENDRAW_COST_stress 5000)
+set(OPENDRAW_COST_fuzz 4000)
+foreach(kind medium long stress fuzz)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${kind}_*.cpp)
   if(tests)
     add_executable(opendraw_${kind}_tests ${tests})
@@ -106,25 +111,6 @@ endforeach()
 # Benchmarks: built on request (`cmake --build build --target bench`), never run by ctest.
 add_executable(bench_render_pipeline EXCLUDE_FROM_ALL bench/render_pipeline.cpp)
 target_link_libraries(bench_render_pipeline PRIVATE opendraw_core)
-# Physics fuzz (label "fuzz", in the default suite): random valid parameter sets, every integrator.
-file(GLOB OPENDRAW_FUZZ_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/fuzz_*.cpp)
-if(OPENDRAW_FUZZ_TESTS)
-  add_executable(opendraw_fuzz_tests ${OPENDRAW_FUZZ_TESTS})
-  target_link_libraries(opendraw_fuzz_tests PRIVATE opendraw_core GTest::gtest_main)
-  target_compile_definitions(opendraw_fuzz_tests PRIVATE OPENDRAW_BIN="$<TARGET_FILE:opendraw>"
-                             OPENDRAW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  gtest_discover_tests(opendraw_fuzz_tests PROPERTIES LABELS fuzz COST 4000 DISCOVERY_TIMEOUT 60)
-endif()
-# Stability stress (label "stress"): the grid of N, nu and speed, and steps past the limit.
-file(GLOB OPENDRAW_STRESS_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/stress_*.cpp)
-if(OPENDRAW_STRESS_TESTS)
-  add_executable(opendraw_stress_tests ${OPENDRAW_STRESS_TESTS})
-  target_link_libraries(opendraw_stress_tests PRIVATE opendraw_core GTest::gtest_main)
-  target_compile_definitions(opendraw_stress_tests PRIVATE OPENDRAW_BIN="$<TARGET_FILE:opendraw>"
-                             OPENDRAW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  add_dependencies(opendraw_stress_tests opendraw)
-  gtest_discover_tests(opendraw_stress_tests PROPERTIES LABELS stress COST 5000 DISCOVERY_TIMEOUT 60)
-endif()
 
 set(OPENDRAW_BENCHES bench_render_pipeline bench_work_precision bench_stability)
 # The stability report beside the stress label: the grid's runs as tables (docs/integrators.md, "Numerical stability").
