@@ -111,11 +111,13 @@ TEST(Docs, NothingNamesAFileOutsideTheRepository) {
     std::vector<fs::path> files = documents();
     for (const char* dir : {"src", "tests", "scenes", "scripts", "bench", "fuzz"})
         for (const auto& e : fs::recursive_directory_iterator(kRoot / dir))
-            if (e.is_regular_file() && e.path().filename() != "test_docs.cpp" && e.file_size() < 1000000) files.push_back(e.path());
+            if (e.is_regular_file() && e.file_size() < 1000000) files.push_back(e.path());
     files.push_back(kRoot / "CMakeLists.txt");
     for (const fs::path& f : files) {
         const std::string text = read_text(f);
-        for (const char* outside : {"physics.md", "contracts.md", "toolchain.md", "shared/seed", "shared/spec", "../shared"})
+        // Spelled in pieces, so that this file does not name them itself.
+        for (const char* outside : {"physics" ".md", "contracts" ".md", "toolchain" ".md", "shared" "/seed",
+                                    "shared" "/spec", ".." "/shared"})
             EXPECT_EQ(text.find(outside), std::string::npos) << f.lexically_relative(kRoot) << " names " << outside;
     }
 }
