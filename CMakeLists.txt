@@ -61,7 +61,17 @@ add_custom_command(OUTPUT ${OPENDRAW_SHADER_CPP}
           -P ${CMAKE_SOURCE_DIR}/shaders/embed.cmake
   DEPENDS ${OPENDRAW_SHADERS} ${CMAKE_SOURCE_DIR}/shaders/embed.cmake
   COMMENT "Embedding shaders")
-add_library(opendraw_core STATIC ${OPENDRAW_SOURCES} ${OPENDRAW_SHADER_CPP})
+# The build's identity for checkpoints: regenerated whenever a source, a shader or the flags change.
+file(GLOB_RECURSE OPENDRAW_HEADERS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.hpp)
+set(OPENDRAW_BUILD_ID_CPP ${CMAKE_BINARY_DIR}/generated/build_id.cpp)
+set(OPENDRAW_BUILD_FLAGS "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${CMAKE_BUILD_TYPE}} sanitize=${OPENDRAW_SANITIZE} fuzz=${OPENDRAW_FUZZ}")
+add_custom_command(OUTPUT ${OPENDRAW_BUILD_ID_CPP}
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${OPENDRAW_BUILD_ID_CPP} "-DFLAGS=${OPENDRAW_BUILD_FLAGS}"
+          -P ${CMAKE_SOURCE_DIR}/cmake/build_id.cmake
+  DEPENDS ${OPENDRAW_SOURCES} ${OPENDRAW_HEADERS} ${OPENDRAW_SHADERS} ${CMAKE_SOURCE_DIR}/src/app/main.cpp
+          ${CMAKE_SOURCE_DIR}/cmake/build_id.cmake
+  COMMENT "Hashing the sources for the build id")
+add_library(opendraw_core STATIC ${OPENDRAW_SOURCES} ${OPENDRAW_SHADER_CPP} ${OPENDRAW_BUILD_ID_CPP})
 target_include_directories(opendraw_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 # No code here reads errno after a math call; without it std::sqrt is one instruction and the
 # force loops' square roots vectorise (the values are the same to the bit).
@@ -112,7 +122,9 @@ endforeach()
 add_executable(bench_render_pipeline EXCLUDE_FROM_ALL bench/render_pipeline.cpp)
 target_link_libraries(bench_render_pipeline PRIVATE opendraw_core)
 
-set(OPENDRAW_BENCHES bench_render_pipeline bench_work_precision bench_stability)
+set(OPENDRAW_BENCHES bench_render_pipeline bench_work_precision bench_stability bench_checkpoint)
+add_executable(bench_checkpoint EXCLUDE_FROM_ALL bench/checkpoint.cpp)
+target_link_libraries(bench_checkpoint PRIVATE opendraw_core)
 # The stability report beside the stress label: the grid's runs as tables (docs/integrators.md, "Numerical stability").
 add_executable(bench_stability EXCLUDE_FROM_ALL bench/stability.cpp)
 target_link_libraries(bench_stability PRIVATE opendraw_core)

@@ -192,8 +192,10 @@ TEST(HostileInput, SecondRunIntoABusyFolderIsRefused) {
 // Class 7: SIGTERM (what a batch system sends first) and SIGHUP stop a run as SIGINT does: exit
 // 128 + the signal, the previous complete files untouched, the rows so far only in .partial,
 // no summary.json, and the folder free again.
-TEST(HostileInput, TermAndHupStopARunLikeInt) {
-    for (const int sig : {SIGTERM, SIGHUP, SIGINT}) {
+// SIGHUP stops a run as SIGINT does; SIGTERM, SIGUSR1 and SIGUSR2 checkpoint it first and exit 75.
+TEST(HostileInput, SignalsStopARunCleanly) {
+    for (const int sig : {SIGTERM, SIGHUP, SIGINT, SIGUSR1, SIGUSR2}) {
+        const bool checkpoints = sig == SIGTERM || sig == SIGUSR1 || sig == SIGUSR2;
         const fs::path dir = scratch_dir("signal");
         write_text(dir / "s.yaml", "name: s\ntime: {end_s: 20, sample_interval_s: 1.0e-3}\nnumerics: {integrator: richardson_euler}\n");
         fs::create_directories(dir / "out");
@@ -213,9 +215,10 @@ TEST(HostileInput, TermAndHupStopARunLikeInt) {
         int status = 0;
         waitpid(pid, &status, 0);
         ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal " << sig << " instead of stopping";
-        EXPECT_EQ(WEXITSTATUS(status), 128 + sig);
+        EXPECT_EQ(WEXITSTATUS(status), checkpoints ? 75 : 128 + sig) << "signal " << sig;
         EXPECT_EQ(read_text(dir / "out" / "timeseries.csv"), "the previous, complete rows\n");
         EXPECT_TRUE(fs::exists(partial));
+        EXPECT_EQ(fs::exists(dir / "out" / "checkpoint.bin"), checkpoints) << "signal " << sig;
         EXPECT_FALSE(fs::exists(dir / "out" / "summary.json"));
         EXPECT_FALSE(fs::exists(dir / "out" / ".opendraw.lock"));
         fs::remove_all(dir);

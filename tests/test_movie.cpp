@@ -102,10 +102,11 @@ TEST(Movie, InterruptKeepsThePreviousMovieAndLeavesAPlayableIncompleteOne) {
         _exit(127);
     }
     // Wait until a few frames are in the partial movie, then interrupt.
-    const fs::path partial = dir / "out" / "movie.mp4.partial";
-    for (int i = 0; i < 400 && !(fs::exists(partial) && fs::file_size(partial) > 20000); ++i)
+    // The encoded segments go to a packets file until the movie is finished.
+    const fs::path partial = dir / "out" / "movie.mp4.partial", packets = dir / "out" / "movie.mp4.partial.packets";
+    for (int i = 0; i < 400 && !(fs::exists(packets) && fs::file_size(packets) > 20000); ++i)
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    ASSERT_TRUE(fs::exists(partial)) << "the run never started its movie";
+    ASSERT_TRUE(fs::exists(packets)) << "the run never started its movie";
     kill(pid, SIGINT);
     int status = 0;
     waitpid(pid, &status, 0);
@@ -113,6 +114,7 @@ TEST(Movie, InterruptKeepsThePreviousMovieAndLeavesAPlayableIncompleteOne) {
     EXPECT_EQ(WEXITSTATUS(status), 130);
     EXPECT_EQ(read_text(dir / "out" / "movie.mp4"), "the previous, complete movie\n");
     EXPECT_FALSE(fs::exists(partial));
+    EXPECT_FALSE(fs::exists(packets));
     EXPECT_FALSE(fs::exists(dir / "out" / "summary.json"));
     const VideoInfo v = probe_video((dir / "out" / "movie.incomplete.mp4").string());
     EXPECT_GT(v.frames, 0);

@@ -19,6 +19,7 @@
 
 using opendraw::Image;
 using opendraw::Mp4Settings;
+using opendraw::Mp4Position;
 using opendraw::Mp4Writer;
 using opendraw::testing::decode_frame_rgb;
 using opendraw::testing::probe_video;
@@ -238,13 +239,43 @@ TEST(Mp4, WrongFrameSizeThrowsAndFinishIsIdempotent) {
 // Observed (FFmpeg 5.1): without the trailer the file is ftyp, free and an mdat whose size field is
 // still 0, with no moov box; avformat_open_input fails with "Invalid data found when processing
 // input" (the demuxer logs "moov atom not found"). Frames still in x264's lookahead are lost.
-TEST(Mp4, DestroyedWithoutFinishLeavesAnUnreadableFile) {
+// Without finish() no MP4 appears: the encoded frames stay in the packets file, which a resumed
+// writer continues.
+TEST(Mp4, DestroyedWithoutFinishWritesNoMovie) {
     const auto dir = opendraw::testing::scratch_dir("mp4_abort");
     const auto path = dir / "x.mp4.partial";
     encode(path, kFrames, /*finish=*/false);
-    ASSERT_TRUE(fs::exists(path));
-    EXPECT_EQ(top_level_boxes(read_bytes(path)), (std::vector<std::string>{"ftyp", "free", "mdat"}));
-    EXPECT_THROW(probe_video(path.string()), std::runtime_error);
+    EXPECT_FALSE(fs::exists(path));
+    ASSERT_TRUE(fs::exists(path.string() + ".packets"));
+    EXPECT_GT(fs::file_size(path.string() + ".packets"), 0u);
+    fs::remove_all(dir);
+}
+
+// A movie encoded in segments, stopped after a segment and resumed from that segment's end,
+// is the same file as one encoded in one go.
+TEST(Mp4, ResumedAtASegmentIsTheSameMovie) {
+    const auto dir = opendraw::testing::scratch_dir("mp4_resume");
+    Mp4Settings s{kW, kH, kFps};
+    s.segment_frames = 8;
+    {
+        Mp4Writer w(dir / "a.mp4", s);
+        for (int i = 0; i < 21; ++i) w.add_frame(synthetic_frame(i));
+        w.finish();
+    }
+    Mp4Position at;
+    {
+        Mp4Writer w(dir / "b.mp4", s);
+        for (int i = 0; i < 13; ++i) w.add_frame(synthetic_frame(i));  // 5 frames into the second segment
+        at = w.segment_start();
+    }
+    EXPECT_EQ(at.frames, 8);
+    {
+        Mp4Writer w(dir / "b.mp4", s, &at);
+        for (int i = 8; i < 21; ++i) w.add_frame(synthetic_frame(i));
+        w.finish();
+    }
+    EXPECT_EQ(read_bytes(dir / "a.mp4"), read_bytes(dir / "b.mp4"));
+    EXPECT_EQ(probe_video((dir / "b.mp4").string()).frames, 21);
     fs::remove_all(dir);
 }
 

@@ -6,10 +6,10 @@
 namespace opendraw {
 
 const char* const kUsage =
-    "usage: opendraw run SCENE.yaml [--out DIR] [--set KEY=VALUE ...] [--no-render] [--quiet]\n"
+    "usage: opendraw run SCENE.yaml [--out DIR] [--set KEY=VALUE ...] [--no-render] [--resume] [--progress=MODE] [--quiet]\n"
     "       opendraw validate SCENE.yaml|SWEEP.sweep.yaml [--set KEY=VALUE ...]\n"
     "       opendraw sweep SWEEP.sweep.yaml [--out DIR] [--set KEY=VALUE ...] [--jobs J] [--shard I/N | --merge | --plots-only]\n"
-    "                                       [--render] [--quiet]\n"
+    "                                       [--render] [--progress=MODE] [--quiet]\n"
     "       opendraw diff A.png B.png [--tolerance PERCENT] [--threshold LEVELS] [--out DIFF.png]\n"
     "       opendraw keys [--markdown]\n"
 "       opendraw --help\n";
@@ -55,6 +55,14 @@ CliArgs parse_cli(int argc, const char* const* argv) {
         else if (arg.rfind("--out=", 0) == 0) a.out_dir = arg.substr(6);
         else if (arg == "--no-render") a.no_render = true;
         else if (arg == "--quiet") a.quiet = true;
+        else if (!sweep && arg == "--resume") a.resume = true;
+        else if (arg.rfind("--progress=", 0) == 0 || arg == "--progress") {
+            const std::string mode = arg == "--progress" ? value(arg) : arg.substr(11);
+            if (mode == "tty") a.progress = ProgressMode::tty;
+            else if (mode == "log") a.progress = ProgressMode::log;
+            else if (mode == "off") a.progress = ProgressMode::off;
+            else throw CliError("--progress '" + mode + "': valid: tty (a line on a terminal, the default), log, off");
+        }
         else if (sweep && arg == "--render") a.render = true;
         else if (sweep && arg == "--merge") a.merge = true;
         else if (sweep && arg == "--plots-only") a.plots_only = true;
@@ -70,7 +78,7 @@ CliArgs parse_cli(int argc, const char* const* argv) {
     if (a.merge && (a.shard_count > 0 || a.jobs)) throw CliError("--merge combines finished shards; it takes no --shard or --jobs");
     if (a.plots_only && (a.merge || a.shard_count > 0 || a.jobs))
         throw CliError("--plots-only redraws from a finished sweep; it takes no --merge, --shard or --jobs");
-    if (a.command == "validate" && (a.out_dir || a.no_render))
+    if (a.command == "validate" && (a.out_dir || a.no_render || a.resume || a.progress != ProgressMode::tty))
         throw CliError("validate takes only SCENE.yaml and --set");
     return a;
 }

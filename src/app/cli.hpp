@@ -12,6 +12,11 @@ struct CliError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// tty: a progress line on a terminal (none in a pipe); log: a line every kProgressLogSeconds, for
+// batch logs; off: none.
+enum class ProgressMode { tty, log, off };
+inline constexpr double kProgressLogSeconds = 30.0;
+
 struct CliArgs {
     std::string command;  // run | validate | sweep
     std::string scene_path;  // the sweep file for sweep
@@ -19,6 +24,8 @@ struct CliArgs {
     std::vector<std::string> sets;
     bool no_render = false;
     bool quiet = false;
+    bool resume = false;  // run only: continue from the checkpoint in the output folder
+    ProgressMode progress = ProgressMode::tty;
     // sweep only
     bool render = false;
     bool merge = false;

@@ -1,6 +1,7 @@
 #include "app/image_outputs.hpp"
 
 #include <condition_variable>
+#include <cstdint>
 #include <cstdio>
 #include <deque>
 #include <exception>
@@ -45,7 +46,7 @@ RenderGeometry geometry_of(const Scene& s) {
             s.web.width_m};
 }
 
-enum class ItemKind { sample, frame, snapshot, end };
+enum class ItemKind { sample, frame, snapshot, barrier, end };
 
 struct Item {
     ItemKind kind;
@@ -54,6 +55,20 @@ struct Item {
 };
 
 constexpr std::size_t kMaxQueuedPictures = 12;  // bounds memory; the simulation waits beyond it
+// The movie is encoded in segments of this much video; a resumed run re-renders the frames of
+// the segment it stopped in (at most this many) from their snapshots.
+constexpr int kSegmentSeconds = 2;
+
+// A frame of the open segment, as the worker rendered it: its snapshot and how much of the
+// eps_T history its inset saw.
+struct PendingFrame {
+    Snapshot snap;
+    std::uint64_t history_size = 0;
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(snap), ar(history_size);
+    }
+};
 
 }  // namespace
 
@@ -71,7 +86,13 @@ struct ImageOutputs::Impl {
     long frames = 0;
     bool done = false;
 
+    long barriers = 0;  // barrier items the worker has reached
+
+    // The worker's own (read by save() only at a barrier, when it is idle).
     std::optional<Mp4Writer> mp4;
+    std::optional<Mp4Position> mp4_resume;  // where a resumed movie goes on
+    std::vector<std::pair<double, double>> history;
+    std::vector<PendingFrame> pending;
     std::thread worker;
 
     Impl(const Scene& s, const fs::path& d)
@@ -79,6 +100,50 @@ struct ImageOutputs::Impl {
           want_png(s.outputs.movie.enabled && s.outputs.movie.format != MovieFormat::mp4),
           mp4_partial(d / "movie.mp4.partial"), frames_partial(d / "frames.partial") {
         worker = std::thread([this] { run(); });
+    }
+    struct Deferred {};  // the caller starts the worker
+    Impl(const Scene& s, const fs::path& d, Deferred)
+        : scene(s), dir(d), want_mp4(s.outputs.movie.enabled && s.outputs.movie.format != MovieFormat::png),
+          want_png(s.outputs.movie.enabled && s.outputs.movie.format != MovieFormat::mp4),
+          mp4_partial(d / "movie.mp4.partial"), frames_partial(d / "frames.partial") {}
+
+    Mp4Settings mp4_settings() const {
+        const MovieOutput& m = scene.outputs.movie;
+        return Mp4Settings{m.width, m.height, m.fps, m.preset, m.crf, 1, kSegmentSeconds * m.fps};
+    }
+
+    // Renders a movie frame with the history as it stood then; `again`: a frame of a resumed
+    // segment, whose PNG (if any) is on disk already.
+    void movie_frame(std::optional<Renderer>& renderer, const Snapshot& snap, std::size_t history_size, bool again) {
+        const MovieOutput& m = scene.outputs.movie;
+        if (!renderer) renderer.emplace(geometry_of(scene), render_settings_for(scene, m.width, m.height));
+        std::vector<std::pair<double, double>> seen;
+        const std::vector<std::pair<double, double>>* shown = &history;
+        if (history_size < history.size()) {
+            seen.assign(history.begin(), history.begin() + static_cast<std::ptrdiff_t>(history_size));
+            shown = &seen;
+        }
+        const FrameInput in{&snap, shown};
+        const Image img = renderer->render(in);
+        if (want_mp4) {
+            if (!mp4) mp4.emplace(mp4_partial, mp4_settings(), mp4_resume ? &*mp4_resume : nullptr);
+            mp4->add_frame(img);
+            if (mp4->segment_start().frames == mp4->frames_written()) pending.clear();
+            else pending.push_back(PendingFrame{snap, history_size});
+        }
+        if (want_png && !again) {
+            if (frames == 0) {
+                fs::remove_all(frames_partial);
+                fs::create_directories(frames_partial);
+            }
+            char name[32];
+            std::snprintf(name, sizeof name, "frame_%05ld.png", frames);
+            write_png(frames_partial / name, img);
+        }
+        if (!again) {
+            std::lock_guard lock(mutex);
+            ++frames;
+        }
     }
 
     void push(Item item) {
@@ -93,8 +158,11 @@ struct ImageOutputs::Impl {
 
     void run() {
         std::optional<Renderer> movie_renderer, snapshot_renderer;
-        std::vector<std::pair<double, double>> history;
         try {
+            // A resumed movie: the frames of its open segment again, into a fresh segment.
+            const std::vector<PendingFrame> again = std::move(pending);
+            pending.clear();
+            for (const PendingFrame& f : again) movie_frame(movie_renderer, f.snap, f.history_size, true);
             for (;;) {
                 Item item;
                 {
@@ -106,44 +174,44 @@ struct ImageOutputs::Impl {
                     changed.notify_all();
                 }
                 if (item.kind == ItemKind::end) break;
+                if (item.kind == ItemKind::barrier) {
+                    std::lock_guard lock(mutex);
+                    ++barriers;
+                    changed.notify_all();
+                    continue;
+                }
                 if (item.kind == ItemKind::sample) {
                     if (history.empty() || item.t > history.back().first) history.emplace_back(item.t, item.eps_T);
                     continue;
                 }
                 if (history.empty() || item.snap.t_s > history.back().first)
                     history.emplace_back(item.snap.t_s, item.snap.eps_T);
-                const FrameInput in{&item.snap, &history};
                 if (item.kind == ItemKind::snapshot) {
+                    const FrameInput in{&item.snap, &history};
                     if (!snapshot_renderer)
                         snapshot_renderer.emplace(geometry_of(scene), render_settings_for(scene, scene.outputs.snapshot_width,
                                                                                          scene.outputs.snapshot_height));
                     write_png(dir / ("snapshot_" + format_number(item.snap.t_s) + ".png"), snapshot_renderer->render(in));
                     continue;
                 }
-                const MovieOutput& m = scene.outputs.movie;
-                if (!movie_renderer) movie_renderer.emplace(geometry_of(scene), render_settings_for(scene, m.width, m.height));
-                const Image img = movie_renderer->render(in);
-                if (want_mp4) {
-                    if (!mp4) mp4.emplace(mp4_partial, Mp4Settings{m.width, m.height, m.fps, m.preset, m.crf, 1});
-                    mp4->add_frame(img);
-                }
-                if (want_png) {
-                    if (frames == 0) {
-                        fs::remove_all(frames_partial);
-                        fs::create_directories(frames_partial);
-                    }
-                    char name[32];
-                    std::snprintf(name, sizeof name, "frame_%05ld.png", frames);
-                    write_png(frames_partial / name, img);
-                }
-                std::lock_guard lock(mutex);
-                ++frames;
+                movie_frame(movie_renderer, item.snap, history.size(), false);
             }
         } catch (...) {
             std::lock_guard lock(mutex);
             error = std::current_exception();
             changed.notify_all();
         }
+    }
+
+    // Waits until the worker has handled everything queued before (it is then idle: the caller is
+    // the only producer). Throws what the worker failed with.
+    void drain() {
+        std::unique_lock lock(mutex);
+        const long target = barriers + 1;
+        queue.push_back(Item{ItemKind::barrier, {}, 0, 0});
+        changed.notify_all();
+        changed.wait(lock, [&] { return barriers >= target || error; });
+        if (error) std::rethrow_exception(error);
     }
 
     void stop_worker() {
@@ -158,6 +226,36 @@ struct ImageOutputs::Impl {
 };
 
 ImageOutputs::ImageOutputs(const Scene& scene, const fs::path& dir) : impl_(std::make_unique<Impl>(scene, dir)) {}
+
+ImageOutputs::ImageOutputs(const Scene& scene, const fs::path& dir, Resume)
+    : impl_(std::make_unique<Impl>(scene, dir, Impl::Deferred{})) {}
+
+void ImageOutputs::restore(ArchiveReader& checkpoint) {
+    // The worker starts on the restored state.
+    Impl& m = *impl_;
+    bool has_mp4 = false;
+    Mp4Position at;
+    checkpoint(m.frames), checkpoint(m.history), checkpoint(has_mp4), checkpoint(at), checkpoint(m.pending);
+    if (has_mp4) {
+        m.mp4_resume = at;
+        const fs::path packets = m.mp4_partial.string() + ".packets";
+        std::error_code ec;
+        const auto size = fs::file_size(packets, ec);
+        if (ec || static_cast<long>(size) < at.packet_bytes)
+            checkpoint.fail(packets.string() + " is " + (ec ? "missing" : "shorter than recorded") +
+                            "; the movie cannot be resumed");
+    } else if (!m.pending.empty()) checkpoint.fail("corrupted (movie frames pending without a movie)");
+    if (!m.worker.joinable()) m.worker = std::thread([&m] { m.run(); });
+}
+
+void ImageOutputs::save(ArchiveWriter& ar) const {
+    Impl& m = *impl_;
+    m.drain();
+    // A movie not started yet (no frame so far) starts fresh on resume, as it would have.
+    const bool has_mp4 = m.mp4.has_value() || m.mp4_resume.has_value();
+    const Mp4Position at = m.mp4 ? m.mp4->segment_start() : m.mp4_resume.value_or(Mp4Position{});
+    ar(m.frames), ar(m.history), ar(has_mp4), ar(at), ar(m.pending);
+}
 
 ImageOutputs::~ImageOutputs() {
     try {
@@ -188,6 +286,13 @@ void ImageOutputs::commit() {
         fs::remove_all(m.dir / "frames");
         fs::rename(m.frames_partial, m.dir / "frames");
     }
+    impl_.reset();
+}
+
+void ImageOutputs::suspend() {
+    Impl& m = *impl_;
+    m.stop_worker();
+    m.mp4.reset();  // no MP4: its packets file stays for the resumed run
     impl_.reset();
 }
 

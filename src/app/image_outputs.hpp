@@ -17,16 +17,25 @@ namespace opendraw {
 class ImageOutputs final : public Observer {
 public:
     ImageOutputs(const Scene& scene, const std::filesystem::path& dir);
+    // The outputs of a checkpointed run, resumed: nothing happens before restore().
+    struct Resume {};
+    ImageOutputs(const Scene& scene, const std::filesystem::path& dir, Resume);
     ~ImageOutputs() override;  // without commit(): as for a run that stopped early
 
     void on_sample(const Snapshot& s) override;
     void on_frame(const Snapshot& s) override;
     void on_snapshot_time(const Snapshot& s) override;
+    // Waits for the worker, then records frames so far, the eps_T history and the movie's open
+    // segment (its frames' snapshots, rendered again on resume).
+    void save(ArchiveWriter& ar) const override;
+    void restore(ArchiveReader& ar) override;
 
     // Waits for the worker, then renames the outputs to their final names. Throws if the worker failed.
     void commit();
     // Waits for the worker and keeps what was made under the early-stop names.
     void abandon();
+    // Waits for the worker and leaves the partial outputs as they are, for a resumed run.
+    void suspend();
 
 private:
     struct Impl;

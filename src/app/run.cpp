@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -14,6 +15,7 @@
 #include "app/sweep.hpp"
 #include "experiments/buckling.hpp"
 #include "observe/atomic_file.hpp"
+#include "observe/checkpoint_file.hpp"
 #include "observe/folder_lock.hpp"
 #include "observe/summary.hpp"
 #include "observe/writers.hpp"
@@ -28,10 +30,47 @@ namespace fs = std::filesystem;
 namespace {
 
 volatile std::sig_atomic_t g_interrupted = 0;  // the signal's number, 0 while none came
+volatile std::sig_atomic_t g_checkpoint = 0;   // likewise for the checkpoint signals
 void on_interrupt(int signal) { g_interrupted = signal; }
-constexpr int kInterruptSignals[] = {SIGINT, SIGTERM, SIGHUP};
+void on_checkpoint(int signal) { g_checkpoint = signal; }
+constexpr int kInterruptSignals[] = {SIGINT, SIGHUP};
+constexpr int kCheckpointSignals[] = {SIGTERM, SIGUSR1, SIGUSR2};
 
-const char* signal_name(int signal) { return signal == SIGTERM ? "SIGTERM" : signal == SIGHUP ? "SIGHUP" : "SIGINT"; }
+const char* signal_name(int signal) {
+    switch (signal) {
+        case SIGTERM: return "SIGTERM";
+        case SIGHUP: return "SIGHUP";
+        case SIGUSR1: return "SIGUSR1";
+        case SIGUSR2: return "SIGUSR2";
+        default: return "SIGINT";
+    }
+}
+
+// The run's checkpoint schedule: a signal stops it, the wall clock only writes one.
+class CheckpointClock {
+public:
+    CheckpointClock(double every_s, long stop_at_call)
+        : every_s_(every_s), stop_at_call_(stop_at_call), next_(Clock::now() + to_duration(every_s)) {}
+    CheckpointAction due() {
+        const long call = calls_++;
+        if (g_checkpoint || call == stop_at_call_) return CheckpointAction::write_and_stop;
+        if (every_s_ <= 0 || call % 64 != 63) return CheckpointAction::none;  // the clock every 64 steps
+        const auto now = Clock::now();
+        if (now < next_) return CheckpointAction::none;
+        next_ = now + to_duration(every_s_);
+        return CheckpointAction::write;
+    }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    static Clock::duration to_duration(double s) {
+        return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::min(s, 1e9)));
+    }
+    double every_s_;
+    long stop_at_call_;
+    Clock::time_point next_;
+    long calls_ = 0;
+};
 
 void say(bool quiet, const std::string& line) {
     if (!quiet) std::fprintf(stdout, "%s\n", line.c_str());
@@ -59,28 +98,67 @@ int run_buckling(const Scene& scene, const fs::path& dir, bool quiet) {
 
 InterruptScope::InterruptScope() {
     for (int signal : kInterruptSignals) std::signal(signal, on_interrupt);
+    for (int signal : kCheckpointSignals) std::signal(signal, on_checkpoint);
 }
 InterruptScope::~InterruptScope() {
     for (int signal : kInterruptSignals) std::signal(signal, SIG_DFL);
+    for (int signal : kCheckpointSignals) std::signal(signal, SIG_DFL);
 }
+
+bool checkpoint_requested() { return g_checkpoint != 0; }
+bool interrupt_requested() { return g_interrupted != 0; }
+const char* checkpoint_signal_name() { return signal_name(g_checkpoint); }
 
 int interrupted_exit_code() { return 128 + (g_interrupted ? static_cast<int>(g_interrupted) : SIGINT); }
 
 SceneRun run_open_draw(const Scene& scene, const fs::path& dir, const SceneRunOptions& run_opts) {
     const bool quiet = run_opts.quiet, render = run_opts.render;
-    TimeseriesWriter timeseries(dir);
-    ProfileWriter profiles(dir);
     RunOptions opts;
-    opts.progress = run_opts.progress && !quiet && isatty(fileno(stderr));
-    opts.cancel = &g_interrupted;  // set only inside an InterruptScope
     opts.images = render && scene.outputs.any_image();
+    const fs::path checkpoint_path = dir / kCheckpointFile;
+    // The checkpoint is read and checked before any output file is opened.
+    CheckpointHeader header{build_id(), scene_hash(scene), scene.name, 0.0};
+    header.scene_name += opts.images ? " (pictures)" : " (no pictures)";  // the observers differ
+    std::string payload;
+    if (run_opts.resume) {
+        CheckpointHeader stored;
+        payload = read_checkpoint_file(checkpoint_path, scene, stored);
+        if (stored.scene_name != header.scene_name)
+            throw CheckpointError(checkpoint_path.string() + ": written by a run " +
+                                  (opts.images ? "without pictures (--no-render)" : "with pictures") +
+                                  "; resume it the same way");
+        opts.resume = &payload;
+    }
+    TimeseriesWriter timeseries(dir, run_opts.resume);
+    ProfileWriter profiles(dir);
+    opts.progress = run_opts.progress && !quiet && isatty(fileno(stderr));
+    opts.progress_log_every_s = run_opts.progress_log_every_s;
+    if (opts.progress_log_every_s > 0) opts.progress = false;
+    opts.cancel = &g_interrupted;  // set only inside an InterruptScope
     // No picture asked for (or --no-render): no GL context, no renderer, no encoder.
     std::unique_ptr<ImageOutputs> images;
-    if (opts.images) images = std::make_unique<ImageOutputs>(scene, dir);
+    if (opts.images)
+        images = run_opts.resume ? std::make_unique<ImageOutputs>(scene, dir, ImageOutputs::Resume{})
+                                 : std::make_unique<ImageOutputs>(scene, dir);
     std::vector<Observer*> observers = {&timeseries, &profiles};
     if (images) observers.push_back(images.get());
     observers.insert(observers.end(), run_opts.observers.begin(), run_opts.observers.end());
+    CheckpointClock clock(scene.outputs.checkpoint_every_s, run_opts.checkpoint_stop_at_call);
+    CheckpointHooks hooks;
+    hooks.due = [&] { return clock.due(); };
+    hooks.write = [&](const std::string& bytes, double t_s) {
+        header.t_s = t_s;
+        write_checkpoint_file(checkpoint_path, header, bytes);
+    };
+    opts.checkpoint = &hooks;
     const RunResult r = simulate(scene, observers, opts);
+    if (r.status == "checkpointed") {
+        if (images) images->suspend();
+        if (run_opts.report_failure)
+            std::fprintf(stderr, "%s: checkpointed on %s at t = %.6g s in %s; continue with --resume\n",
+                         scene.source_file.c_str(), signal_name(g_checkpoint), r.t_end_s, checkpoint_path.c_str());
+        return {kCheckpointedExit, r};
+    }
     if (r.status == "interrupted") {
         if (images) images->abandon();
         if (run_opts.report_failure)
@@ -96,6 +174,7 @@ SceneRun run_open_draw(const Scene& scene, const fs::path& dir, const SceneRunOp
     timeseries.commit();
     profiles.commit();
     write_file_atomically(dir / "summary.json", open_draw_summary_json(scene, r));
+    fs::remove(checkpoint_path);  // the outputs are whole: nothing to resume
     if (r.status == "diverged") {
         if (run_opts.report_failure)
             std::fprintf(stderr, "%s: %s (status diverged, outputs in %s)\n", scene.source_file.c_str(),
@@ -163,14 +242,37 @@ int run_command(const CliArgs& args) {
         std::fprintf(stderr, "%s\n", e.what());
         return 2;
     }
-    if (fs::exists(dir / "summary.json"))
+    const fs::path checkpoint = dir / kCheckpointFile;
+    if (scene.experiment == Experiment::buckling && args.resume) {
+        std::fprintf(stderr, "--resume: the buckling experiment is one solve and has no checkpoint; valid: without --resume\n");
+        return 2;
+    }
+    if (args.resume && !fs::exists(checkpoint)) {
+        std::fprintf(stderr, "%s: missing; --resume continues a run that was checkpointed (on SIGTERM, SIGUSR1, SIGUSR2 "
+                     "or every outputs.checkpoint_every_s)\n", checkpoint.c_str());
+        return 2;
+    }
+    if (!args.resume && fs::exists(checkpoint)) {
+        std::fprintf(stderr, "%s: a checkpointed run is in this folder; valid: --resume to continue it, or remove the "
+                     "file (or choose another --out) to start afresh\n", checkpoint.c_str());
+        return 2;
+    }
+    if (fs::exists(dir / "summary.json") && !args.resume)
         say(args.quiet, "note: " + dir.string() + " holds a previous run; its files are replaced as this run completes");
     if (scene.experiment == Experiment::buckling) return run_buckling(scene, dir, args.quiet);
     const InterruptScope interrupts;
     SceneRunOptions opts;
     opts.quiet = args.quiet;
     opts.render = !args.no_render;
-    return run_open_draw(scene, dir, opts).exit_code;
+    opts.resume = args.resume;
+    opts.progress = args.progress == ProgressMode::tty;
+    opts.progress_log_every_s = args.progress == ProgressMode::log ? kProgressLogSeconds : 0.0;
+    try {
+        return run_open_draw(scene, dir, opts).exit_code;
+    } catch (const CheckpointError& e) {  // checked before any output file is touched
+        std::fprintf(stderr, "%s; nothing was changed\n", e.what());
+        return 2;
+    }
 }
 
 }  // namespace opendraw

@@ -19,6 +19,9 @@ struct SceneRunOptions {
     bool progress = true;  // the progress line, on a terminal only
     bool report_failure = true;  // divergence and interruption messages on stderr (--quiet or not)
     std::vector<Observer*> observers;  // extra observers beside the file writers
+    double progress_log_every_s = 0;   // > 0: a progress line this often on stderr, terminal or not
+    bool resume = false;               // continue from <dir>/checkpoint.bin (CheckpointError if unusable)
+    long checkpoint_stop_at_call = -1;  // >= 0: checkpoint and stop at that step, as on SIGTERM (tests)
 };
 struct SceneRun {
     int exit_code = 0;
@@ -26,12 +29,17 @@ struct SceneRun {
 };
 
 // One open-draw run into `dir` (which exists): timeseries, profiles, pictures, summary.json.
-// Stops with status "interrupted" on SIGINT, SIGTERM or SIGHUP while an InterruptScope is alive
-// (exit code 128 + the signal's number).
+// While an InterruptScope is alive it writes <dir>/checkpoint.bin every
+// outputs.checkpoint_every_s of wall time, and on SIGTERM, SIGUSR1 or SIGUSR2 writes one and stops
+// (status "checkpointed", exit code kCheckpointedExit); on SIGINT or SIGHUP it stops with status
+// "interrupted" (exit code 128 + the signal's number). A finished run removes its checkpoint.
 SceneRun run_open_draw(const Scene& scene, const std::filesystem::path& dir, const SceneRunOptions& opts);
 
-// Catches SIGINT, SIGTERM and SIGHUP for the lifetime of a command (a batch system sends SIGTERM
-// first), then restores the default actions.
+inline constexpr int kCheckpointedExit = 75;  // EX_TEMPFAIL: checkpointed, not finished; --resume continues
+
+// Catches SIGINT, SIGHUP (interrupt) and SIGTERM, SIGUSR1, SIGUSR2 (checkpoint and stop: what a
+// batch system sends before a time limit or a preemption) for the lifetime of a command, then
+// restores the default actions.
 struct InterruptScope {
     InterruptScope();
     ~InterruptScope();
@@ -43,5 +51,9 @@ struct InterruptScope {
 // 129 for SIGHUP), the shells' convention.
 int interrupted_exit_code();
 inline bool is_interrupted_exit_code(int code) { return code > 128; }
+// True once a checkpoint signal came (a sweep then starts no more runs).
+bool checkpoint_requested();
+bool interrupt_requested();  // SIGINT or SIGHUP came
+const char* checkpoint_signal_name();
 
 }  // namespace opendraw

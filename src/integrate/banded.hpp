@@ -29,6 +29,12 @@ public:
     bool factor();
     void solve(double* b) const;  // after factor(): b <- A^{-1} b
 
+    // The checkpoint's field list (observe/archive.hpp): every member that a resumed run needs.
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(n_), ar(ml_), ar(mu_), ar(w_), ar(a_), ar(inv_pivot_);
+    }
+
 private:
     int n_ = 0, ml_ = 0, mu_ = 0, w_ = 1;
     std::vector<double> a_;

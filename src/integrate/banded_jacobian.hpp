@@ -33,6 +33,12 @@ public:
     const BandMatrix& K() const { return K_; }
     const std::vector<Eigen::VectorXd>& other_columns() const { return other_columns_; }
 
+    // The checkpoint's field list (observe/archive.hpp): every member that a resumed run needs.
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(dim_), ar(band_), ar(second_), ar(J_), ar(K_), ar(C_), ar(other_columns_), ar(analytic_), ar(work_y_), ar(work_f_);
+    }
+
 private:
     Eigen::Index dim_ = -1;
     BandStructure band_;

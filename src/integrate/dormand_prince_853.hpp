@@ -34,6 +34,15 @@ public:
     // Largest x with |R(-s)| <= 1 on [0, x] for the method's stability polynomial R (y' = lambda y, h = 1).
     static double real_stability_limit();
 
+    void save(ArchiveWriter& ar) const override { ar(*this); }
+    void restore(ArchiveReader& ar) override { ar(*this); }
+    // The checkpoint's field list (observe/archive.hpp): every member that a resumed run needs.
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(h_next_), ar(rho_), ar(stability_limit_), ar(rhs_), ar(rejected_), ar(end_derivative_), ar(stage_f_), ar(scales_);
+        ar(stage_y_), ar(y_new_), ar(err5_), ar(err3_), ar(f1_), ar(work_f_), ar(events_), ar(spectral_radius_);
+    }
+
 private:
     // The stages over h from (t, y, f0) and the 8th-order solution into y_new_; false if it is not finite.
     bool stages(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0, double h);

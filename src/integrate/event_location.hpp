@@ -58,6 +58,10 @@ RefinedEvent refine_event_by_steps(double H, double s_guess, double slope,
 // Scratch states of event_in_accepted_step: the interpolant's and the graze probe's.
 struct EventScratch {
     Eigen::VectorXd interp, inside;
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(interp), ar(inside);
+    }
 };
 
 // The event tail of the one-step methods that step from the start (gbs, dop853, rkc, rodas),

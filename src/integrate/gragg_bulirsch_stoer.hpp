@@ -42,6 +42,15 @@ public:
     // Largest x with |R(-s)| <= 1 on [0, x] for T_{k,k}'s stability function R (y' = lambda y, H = 1).
     static double real_stability_limit(int columns, bool smoothing);
 
+    void save(ArchiveWriter& ar) const override { ar(*this); }
+    void restore(ArchiveReader& ar) override { ar(*this); }
+    // The checkpoint's field list (observe/archive.hpp): every member that a resumed run needs.
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(k_), ar(k_top_), ar(h_next_), ar(rho_), ar(first_), ar(rhs_), ar(rejected_), ar(end_derivative_), ar(n_), ar(work_);
+        ar(hh_), ar(w_), ar(stability_), ar(T_), ar(scales_), ar(z_prev_), ar(z_), ar(f_), ar(f1_), ar(events_), ar(spectral_radius_);
+    }
+
 private:
     // Line j (1-based) of the tableau over H from (t, y): modified midpoint with n_j substeps into
     // T_[j-1], then Aitken-Neville, so that T_[0] = T_{j,j} and T_[1] = T_{j,j-1}. False if the

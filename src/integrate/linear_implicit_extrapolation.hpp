@@ -36,6 +36,28 @@ public:
     // comparison of the two).
     void use_differenced_jacobian(bool on) { differences_only_ = on; }
 
+    void save(ArchiveWriter& ar) const override { ar(*this); }
+    void restore(ArchiveReader& ar) override { ar(*this); }
+    // The checkpoint's field list (observe/archive.hpp): every member that a resumed run needs.
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(k_), ar(k_top_), ar(h_next_), ar(last_step_s_), ar(first_), ar(time_dependent_), ar(rhs_), ar(jacobians_);
+        ar(rejected_), ar(end_derivative_), ar(work_), ar(hh_), ar(w_), ar(err_), ar(jacobian_age_), ar(fresh_error_);
+        ar(stale_error_), ar(jac_), ar(lines_lu_), ar(lu_h_), ar(lu_jacobian_), ar(interleaved_), ar(rhs_v_);
+        ar(coupling_f0_), ar(coupling_ft_), ar(coupling_jacobian_), ar(T_), ar(f_), ar(f_t_), ar(delta_), ar(rhs_banded_);
+        ar(work_y_), ar(work_f_), ar(f1_), ar(scales_), ar(interp_), ar(end_), ar(event_y_), ar(anchor_f_), ar(inside_);
+        // The pointers: the matrix the solves use, by its line; the coupling products are formed
+        // again from the next step's f0 (step() drops them at every start).
+        long line_of_matrix = M_ ? static_cast<long>(M_ - lines_lu_.data()) : -1;
+        ar(line_of_matrix);
+        if constexpr (std::is_same_v<Ar, ArchiveReader>) {
+            if (line_of_matrix < -1 || line_of_matrix >= static_cast<long>(lines_lu_.size()))
+                ar.fail("corrupted (seulex's matrix index)");
+            M_ = line_of_matrix >= 0 ? &lines_lu_[static_cast<std::size_t>(line_of_matrix)] : nullptr;
+            coupling_start_ = nullptr;
+        }
+    }
+
 private:
     // Line j (1-based) over H from (t, y): the linearly implicit Euler with n_j = j substeps into
     // T_[j-1], then Aitken-Neville, so that T_[0] = T_{j,j} and T_[1] = T_{j,j-1}. False if its

@@ -16,6 +16,10 @@ class BandMatrix;
 struct BandStructure {
     std::vector<int> order;
     int lower = 0, upper = 0;
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(order), ar(lower), ar(upper);
+    }
 };
 
 // A mechanical system's shape: q[i]' = v[i] exactly, the other components' derivatives do not
@@ -24,6 +28,10 @@ struct BandStructure {
 struct SecondOrderStructure {
     std::vector<int> q, v, other;
     int lower = 0, upper = 0;
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(q), ar(v), ar(other), ar(lower), ar(upper);
+    }
     bool empty() const { return q.empty(); }
     // True if q and v each interleave two contiguous runs, q[2i + a] = q[a] + i (the web's x and
     // y), the four runs apart: a stepper's gathers and scatters can then run on the runs, without

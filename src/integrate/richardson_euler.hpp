@@ -27,6 +27,14 @@ public:
     // a macro step is stable on a real decay rate lambda if dt * lambda <= x.
     static double real_stability_limit(int extrapolations);
 
+    void save(ArchiveWriter& ar) const override { ar(*this); }
+    void restore(ArchiveReader& ar) override { ar(*this); }
+    // The checkpoint's field list (observe/archive.hpp): every member that a resumed run needs.
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(m_), ar(macro_step_s_), ar(rhs_), ar(table_), ar(f_);
+    }
+
 private:
     // Euler with 2^level substeps over [t, t + dt]. On the finest level, stops early at the first
     // substep whose state crosses an event and returns how many substeps it took (else 2^level).

@@ -34,6 +34,16 @@ public:
     long jacobian_evaluations() const override { return jacobians_; }
     long rejected_steps() const override { return rejected_; }
 
+    void save(ArchiveWriter& ar) const override { ar(*this); }
+    void restore(ArchiveReader& ar) override { ar(*this); }
+    // The checkpoint's field list (observe/archive.hpp): every member that a resumed run needs.
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(h_next_), ar(rhs_), ar(jacobians_), ar(rejected_), ar(end_derivative_), ar(time_dependent_), ar(restart_step_s_);
+        ar(dim_), ar(jac_), ar(M_), ar(factored_for_), ar(k_), ar(f_t_), ar(stage_y_), ar(stage_f_), ar(rhs_v_), ar(rhs_q_);
+        ar(scales_), ar(y_new_), ar(f1_), ar(work_f_), ar(events_);
+    }
+
 private:
     // The six stages over H from (t, y, f0) with the Jacobian of (t, y): the solution into y_new_
     // and the embedded difference (stage 6) into k_[5]; false if the matrix is singular or a

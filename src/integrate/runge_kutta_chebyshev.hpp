@@ -34,6 +34,15 @@ public:
     // The real stability interval of s stages: largest x with |P_s(-x)| <= 1 (P_s: the stability polynomial).
     static double real_stability_limit(int s);
 
+    void save(ArchiveWriter& ar) const override { ar(*this); }
+    void restore(ArchiveReader& ar) override { ar(*this); }
+    // The checkpoint's field list (observe/archive.hpp): every member that a resumed run needs.
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(h_next_), ar(h_old_), ar(err_old_), ar(s_), ar(rhs_), ar(rejected_), ar(spectral_radius_), ar(scales_), ar(y_new_);
+        ar(f1_), ar(yjm1_), ar(yjm2_), ar(work_), ar(events_);
+    }
+
 private:
     // One step of H with s stages from (t, y, f0) into y_new_ (no error test).
     void advance(OdeSystem& sys, double t, const Eigen::VectorXd& y, const Eigen::VectorXd& f0, double H, int s);

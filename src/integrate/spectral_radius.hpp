@@ -16,6 +16,12 @@ public:
                   const Eigen::VectorXd& scales, int iterations, long& rhs);
     double rho() const { return rho_; }
 
+    // The checkpoint's field list (observe/archive.hpp): every member that a resumed run needs.
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(rho_), ar(direction_), ar(probe_);
+    }
+
 private:
     double rho_ = 0.0;
     Eigen::VectorXd direction_, probe_;

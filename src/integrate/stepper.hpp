@@ -6,6 +6,7 @@
 #include <string>
 
 #include "integrate/ode_system.hpp"
+#include "observe/archive.hpp"
 
 namespace opendraw {
 
@@ -28,6 +29,10 @@ public:
     virtual long rhs_evaluations() const = 0;
     virtual long jacobian_evaluations() const { return 0; }
     virtual long rejected_steps() const { return 0; }
+    // Everything the next step() depends on, so that a run resumed from a checkpoint takes the
+    // steps the uninterrupted run takes, to the bit (its caches and counters included).
+    virtual void save(ArchiveWriter& ar) const = 0;
+    virtual void restore(ArchiveReader& ar) = 0;
 };
 
 }  // namespace opendraw

@@ -20,6 +20,10 @@ struct Random {
     std::uint64_t next();
     double uniform();  // in (0, 1)
     double normal();   // standard normal, Box-Muller (the cosine branch only)
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(s);
+    }
 };
 
 // The entering web's noise as it stands (state: it travels with WebState).
@@ -28,6 +32,10 @@ struct FormationState {
     double z_grammage = 0, z_modulus = 0, z_adhesion = 0;  // the OU processes, unit variance
     bool started = false;  // the first node draws z from the stationary law
     long clipped = 0;      // factors clipped to [0.5, 1.5]
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(rng), ar(z_grammage), ar(z_modulus), ar(z_adhesion), ar(started), ar(clipped);
+    }
 };
 
 struct MaterialFactors {

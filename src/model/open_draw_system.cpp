@@ -67,6 +67,7 @@ void OpenDrawSystem::unpack(double t, const Eigen::VectorXd& y) {
 void OpenDrawSystem::derivative(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dydt) {
     const Model& m = model_;
     const int n = n_, k = n - 2;
+    last_derivative_t_ = t;
     unpack(t, y);
     add_chain_forces(frame_, 0, t);
     // The other terms act on free nodes only, so the end nodes' forces (P14) are complete after

@@ -64,6 +64,9 @@ public:
     // step, not for every substep (probe().eps_max and .finite are stale until called).
     void update_health();
     const Probe& probe() const { return probe_; }
+    // The t of the last derivative() call (a checkpoint repeats that call on resume, so that the
+    // probe and the snapshot arrays are those of the uninterrupted run to the bit).
+    double last_derivative_t() const { return last_derivative_t_; }
     // Positions/velocities of all nodes of the last evaluated state, and its bond geometry.
     const WebFrame& frame() const { return frame_; }
     const Model& model() const { return model_; }
@@ -91,6 +94,7 @@ private:
     WebFrame frame_;
     ForceJacobian jacobian_;
     Probe probe_;
+    double last_derivative_t_ = 0.0;
 };
 
 }  // namespace opendraw

@@ -40,6 +40,11 @@ struct WebState {
     FormationState formation;           // the entering web's noise (P20), when the model has any
 
     int nodes() const { return static_cast<int>(node_density.size()); }
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(t), ar(y), ar(node_density), ar(node_adhesion), ar(bond_modulus), ar(bond_viscosity), ar(releases);
+        ar(attachments), ar(roll2_releases), ar(phi1_rad), ar(roll1_angle_rad), ar(roll2_angle_rad), ar(formation);
+    }
     PackedLayout layout() const { return PackedLayout{nodes() - 2}; }
 };
 

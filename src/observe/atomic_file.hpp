@@ -12,6 +12,10 @@ namespace opendraw {
 class AtomicFile {
 public:
     explicit AtomicFile(std::filesystem::path final_path);
+    // Continues the .partial a checkpointed run left (std::runtime_error if it is missing);
+    // resume_at() then cuts it back to the checkpoint's length.
+    struct Continue {};
+    AtomicFile(std::filesystem::path final_path, Continue);
     ~AtomicFile();
     AtomicFile(const AtomicFile&) = delete;
     AtomicFile& operator=(const AtomicFile&) = delete;
@@ -19,6 +23,8 @@ public:
     std::FILE* stream() { return file_; }
     void write(const std::string& text);
     void commit();  // flush, close, rename over the final name
+    long written();  // bytes in the .partial so far (flushed)
+    void resume_at(long bytes);
     const std::filesystem::path& path() const { return final_; }
 
 private:

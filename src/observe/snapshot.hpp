@@ -22,6 +22,12 @@ struct Snapshot {
     double node0_polar_deg = 0;
     long releases = 0, attachments = 0;
     double roll1_angle_rad = 0, roll2_angle_rad = 0;  // roll rotation since t = 0 (roll 1 clockwise: negative)
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(t_s), ar(nodes), ar(x_m), ar(y_m), ar(arc_m), ar(strain), ar(strain_rate_per_s), ar(curvature_per_m);
+        ar(eps_T), ar(eps_max), ar(phi1_deg), ar(takeoff_deg), ar(web_length_m), ar(node0_polar_deg), ar(releases);
+        ar(attachments), ar(roll1_angle_rad), ar(roll2_angle_rad);
+    }
 };
 
 // Requires that sys.derivative() was last called on the state at time t.

@@ -4,8 +4,15 @@
 
 namespace opendraw {
 
-TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& dir) : file_(dir / "timeseries.csv") {
-    file_.write(kTimeseriesHeader);
+namespace {
+AtomicFile open_timeseries(const std::filesystem::path& dir, bool resume) {
+    if (resume) return AtomicFile(dir / "timeseries.csv", AtomicFile::Continue{});
+    return AtomicFile(dir / "timeseries.csv");
+}
+}  // namespace
+
+TimeseriesWriter::TimeseriesWriter(const std::filesystem::path& dir, bool resume) : file_(open_timeseries(dir, resume)) {
+    if (!resume) file_.write(kTimeseriesHeader);
 }
 
 void TimeseriesWriter::on_sample(const Snapshot& s) {

@@ -15,8 +15,15 @@ inline constexpr const char* kTimeseriesHeader =
 
 class TimeseriesWriter final : public Observer {
 public:
-    explicit TimeseriesWriter(const std::filesystem::path& dir);
+    // resume: continue the .partial of a checkpointed run (restore() cuts it back).
+    explicit TimeseriesWriter(const std::filesystem::path& dir, bool resume = false);
     void on_sample(const Snapshot& s) override;
+    void save(ArchiveWriter& ar) const override { ar(const_cast<AtomicFile&>(file_).written()); }
+    void restore(ArchiveReader& ar) override {
+        long bytes = 0;
+        ar(bytes);
+        file_.resume_at(bytes);
+    }
     void commit() { file_.commit(); }
 
 private:
@@ -32,6 +39,8 @@ class ProfileWriter final : public Observer {
 public:
     explicit ProfileWriter(std::filesystem::path dir) : dir_(std::move(dir)) {}
     void on_profile_time(const Snapshot& s) override { pending_.push_back(s); }
+    void save(ArchiveWriter& ar) const override { ar(pending_); }
+    void restore(ArchiveReader& ar) override { ar(pending_); }
     // Profiles are written with the other files once the run has ended well.
     void commit() const;
 

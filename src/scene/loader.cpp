@@ -720,6 +720,8 @@ void Loader::read_outputs(const Field& section) {
                        });
          }, {"simulated times of snapshot PNGs", "list", "s", "[]", "times in [0, time.end_s] s, at most 1000"}},
         {"snapshot_width", store(scene_.outputs.snapshot_width, 16, 3840), {"snapshot width in pixels (even)"}},
+        {"checkpoint_every_s", store(scene_.outputs.checkpoint_every_s, at_least(0, "s")),
+         {"wall-clock seconds between a run's checkpoints (0: only when signalled)"}},
         {"snapshot_height", store(scene_.outputs.snapshot_height, 16, 2160), {"snapshot height in pixels (even)"}},
         {"profiles_at_s",
          [&](const Field& list) {
@@ -968,6 +970,7 @@ Scene Loader::load(const std::vector<std::string>& overrides) {
 
     scene_.source_file = file_;
     scene_.name = std::filesystem::path(file_).stem().string();
+    scene_.resolved_yaml = YAML::Dump(root);
     read_scene(Field{root, "", locate("", root.Mark())});
     check_name();
     resolve_perturbation_values();

@@ -134,6 +134,7 @@ struct Outputs {
     std::vector<double> snapshot_times_s;  // PNG pictures for reports
     int snapshot_width = 1920, snapshot_height = 1080;
     MovieOutput movie;
+    double checkpoint_every_s = 300.0;  // wall time between a run's checkpoints; 0: only on signals
     bool any_image() const { return movie.enabled || !snapshot_times_s.empty(); }
 };
 
@@ -197,6 +198,7 @@ struct Scene {
     std::string name;         // output folder name
     std::string source_file;  // for messages
     std::string calibration;  // the material calibration the scene uses, named in plot captions
+    std::string resolved_yaml;  // the scene's document after the --set overrides: what a run's folder records
     Experiment experiment = Experiment::open_draw;
     Geometry geometry;
     Machine machine;

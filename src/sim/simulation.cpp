@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <memory>
+#include <optional>
 
 #include "integrate/dormand_prince_853.hpp"
 #include "integrate/gragg_bulirsch_stoer.hpp"
@@ -31,28 +32,41 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 constexpr double kSanityStrain = 1.0;  // a bond stretched to twice its rest length is not physics
 constexpr int kMaxNodes = 100000;
 
+// A line on a terminal, rewritten in place, or (log_every_s > 0) a line per interval for a batch log.
 class ProgressLine {
 public:
-    ProgressLine(bool on, double end_s) : on_(on), end_s_(end_s), start_(Clock::now()), last_(start_) {}
+    ProgressLine(bool tty, double log_every_s, std::string label, double start_s, double end_s)
+        : tty_(tty), log_every_s_(log_every_s), label_(std::move(label)), start_s_(start_s), end_s_(end_s),
+          start_(Clock::now()), last_(start_) {}
     void update(double t) {
-        if (!on_) return;
+        if (!tty_ && log_every_s_ <= 0) return;
         const auto now = Clock::now();
-        if (std::chrono::duration<double>(now - last_).count() < 0.25) return;
+        if (std::chrono::duration<double>(now - last_).count() < (tty_ ? 0.25 : log_every_s_)) return;
         last_ = now;
         const double elapsed = seconds_since(start_);
         const double frac = t / end_s_;
-        const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
-        std::fprintf(stderr, "\r  t = %.4f / %.4f s  %5.1f%%  elapsed %.0f s  ETA %.0f s   ", t, end_s_,
-                     100.0 * frac, elapsed, eta);
-        printed_ = true;
+        // The rate of this process (a resumed run's earlier part ran elsewhere).
+        const double done_here = (t - start_s_) / (end_s_ - start_s_);
+        const double eta = done_here > 0 ? elapsed * (1.0 - done_here) / done_here : 0.0;
+        if (tty_) {
+            std::fprintf(stderr, "\r  t = %.4f / %.4f s  %5.1f%%  elapsed %.0f s  ETA %.0f s   ", t, end_s_,
+                         100.0 * frac, elapsed, eta);
+            printed_ = true;
+        } else {
+            std::fprintf(stderr, "progress %s: t = %.6g / %.6g s (%.1f%%), elapsed %.0f s, ETA %.0f s\n", label_.c_str(),
+                         t, end_s_, 100.0 * frac, elapsed, eta);
+            std::fflush(stderr);
+        }
     }
     ~ProgressLine() {
         if (printed_) std::fprintf(stderr, "\r%*s\r", 72, "");
     }
 
 private:
-    bool on_;
-    double end_s_;
+    bool tty_;
+    double log_every_s_;
+    std::string label_;
+    double start_s_, end_s_;
     Clock::time_point start_, last_;
     bool printed_ = false;
 };
@@ -88,7 +102,19 @@ double auto_macro_step(const Scene& scene) {
 RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, const RunOptions& opts) {
     const auto wall0 = Clock::now();
     const Model model = make_model(scene);
-    WebState state = opts.initial_state ? *opts.initial_state : make_initial_state(model);
+    // A resumed run reads the checkpoint's fields in the order write_checkpoint() below writes them.
+    std::optional<ArchiveReader> resume;
+    WebState state;
+    if (opts.resume) {
+        resume.emplace(*opts.resume, "checkpoint");
+        (*resume)(state);
+        const std::size_t n = state.node_density.size();
+        if (n < 3 || state.node_adhesion.size() != n || state.bond_modulus.size() != n - 1 ||
+            state.bond_viscosity.size() != n - 1 || state.y.size() != state.layout().dim())
+            resume->fail("corrupted (the web's arrays do not fit together)");
+    } else {
+        state = opts.initial_state ? *opts.initial_state : make_initial_state(model);
+    }
     OpenDrawSystem sys(model, state);
     RunResult result;
     std::unique_ptr<Stepper> stepper;
@@ -145,16 +171,58 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
 
     double t = state.t;
     Eigen::VectorXd f0;
-    sys.derivative(t, state.y, f0);
-    ++rhs_outside;
-
     VerdictTracker verdict(scene, breakpoints.empty() ? 0.0 : breakpoints.back());
     bool settled = false;
     Snapshot snap;
-    ProgressLine progress(opts.progress, end_s);
-    bool broke = false, diverged = false, interrupted = false;
+    ProgressLine progress(opts.progress, opts.progress_log_every_s, scene.name, state.t, end_s);
+    bool broke = false, diverged = false, interrupted = false, checkpointed = false;
+    double wall_before_s = 0.0;  // of the runs this one resumes
+    const int integrator_kind = static_cast<int>(scene.numerics.integrator);
+
+    // What the loop carries from one step to the next: at the top of the loop, nothing else.
+    const auto loop_fields = [&](auto& ar) {
+        expect_field(ar, integrator_kind, "numerics.integrator");
+        ar(f0), ar(next_sample), ar(next_profile), ar(next_frame), ar(next_snapshot), ar(next_breakpoint);
+        ar(rhs_outside), ar(broke), ar(result.break_time_s), ar(result.steps), ar(wall_before_s), ar(verdict);
+    };
+    if (resume) {
+        ArchiveReader& ar = *resume;
+        double last_derivative_t = 0;
+        ar(last_derivative_t);
+        loop_fields(ar);
+        if (f0.size() != state.y.size()) ar.fail("corrupted (the derivative does not fit the state)");
+        stepper->restore(ar);
+        for (Observer* o : observers) o->restore(ar);
+        if (!ar.at_end()) ar.fail("corrupted (bytes after the last field)");
+        // The system as the last evaluation left it (probe, snapshot arrays); f0 is the stored one.
+        Eigen::VectorXd scratch;
+        sys.derivative(last_derivative_t, state.y, scratch);
+    } else {
+        sys.derivative(t, state.y, f0);
+        ++rhs_outside;
+    }
+    const auto write_checkpoint = [&] {
+        ArchiveWriter ar;
+        ar(state);
+        ar(sys.last_derivative_t());
+        const double wall_saved = wall_before_s;
+        wall_before_s += seconds_since(wall0);
+        loop_fields(ar);
+        wall_before_s = wall_saved;
+        stepper->save(ar);
+        for (Observer* o : observers) o->save(ar);
+        opts.checkpoint->write(ar.bytes(), t);
+    };
 
     for (;;) {
+        if (opts.checkpoint) {
+            const CheckpointAction action = opts.checkpoint->due();
+            if (action != CheckpointAction::none) write_checkpoint();
+            if (action == CheckpointAction::write_and_stop) {
+                checkpointed = true;
+                break;
+            }
+        }
         // Events found at the end of the last step (or inside it, where the stepper cut it short).
         // A take-up removes nodes, so take-ups at one instant end by themselves; a release adds one,
         // so more than kMaxReleasesAtOnce of them at one instant (alone or alternating with
@@ -305,7 +373,9 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
 
     // After a divergence snap keeps the last sampled state, the last one known to be finite.
     if (!diverged) take_snapshot(sys, t, snap);
-    if (interrupted) {
+    if (checkpointed) {
+        result.status = "checkpointed";
+    } else if (interrupted) {
         result.status = "interrupted";
     } else if (diverged) {
         result.status = "diverged";
@@ -323,7 +393,7 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
     result.rhs_evaluations = stepper->rhs_evaluations() + rhs_outside;
     result.jacobian_evaluations = stepper->jacobian_evaluations();
     result.rejected_steps = stepper->rejected_steps();
-    result.wall_s = seconds_since(wall0);
+    result.wall_s = wall_before_s + seconds_since(wall0);
     return result;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <csignal>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@
 namespace opendraw {
 
 struct RunResult {
-    std::string status;  // steady | transient | break | diverged | completed | interrupted
+    std::string status;  // steady | transient | break | diverged | completed | interrupted | checkpointed
     // P22's verdict: steady | runaway | break, or diverged | interrupted as the status, and
     // undecided for a run too short to classify (status completed).
     std::string verdict;
@@ -35,14 +36,27 @@ struct RunResult {
     Snapshot final_state;
 };
 
+// Checkpoints of a run (docs/clusters.md): the loop asks `due` before every step; a checkpoint's
+// payload holds the web, the stepper, the loop's positions and every observer's save().
+enum class CheckpointAction { none, write, write_and_stop };
+struct CheckpointHooks {
+    std::function<CheckpointAction()> due;
+    std::function<void(const std::string& payload, double t_s)> write;
+};
+
 struct RunOptions {
     bool progress = false;  // a progress line on stderr (the caller decides whether it is a terminal)
+    double progress_log_every_s = 0;  // > 0: instead a line on stderr this often (batch logs)
     const volatile std::sig_atomic_t* cancel = nullptr;  // set by a signal handler: stop, status "interrupted"
     bool images = true;  // stop at movie frames and snapshots (off with --no-render: none is scheduled)
     WebState* final_state = nullptr;          // if set, receives the state at the end (benchmarks, restarts)
     const WebState* initial_state = nullptr;  // if set, the run continues from it (at its t) instead of P3
     bool differenced_jacobian = false;        // seulex differences the derivative instead of the analytic
                                               // Jacobian (the benchmark's and tests' comparison)
+    const CheckpointHooks* checkpoint = nullptr;
+    // A payload `checkpoint->write` received: the run goes on from there, observers restored, and
+    // ends as the uninterrupted run would. Throws CheckpointError if it does not fit this scene.
+    const std::string* resume = nullptr;
 };
 
 RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, const RunOptions& opts = {});

@@ -44,7 +44,7 @@ std::string VerdictTracker::status(double final_draw) const {
 }
 
 std::string VerdictTracker::verdict(const std::string& status) const {
-    if (status == "break" || status == "diverged" || status == "interrupted") return status;
+    if (status == "break" || status == "diverged" || status == "interrupted" || status == "checkpointed") return status;
     if (runaway_time_s_ >= 0 || status == "transient") return "runaway";  // past a bound, or still drifting at the end
     if (status == "steady") return "steady";
     return "undecided";

@@ -21,6 +21,10 @@ public:
     std::string status(double final_draw) const;
     // The verdict of a run that ended with this status.
     std::string verdict(const std::string& status) const;
+    template <class Ar>
+    void fields(Ar& ar) {
+        ar(runaway_time_s_), ar(settled_), ar(steady_at_stop_), ar(t_), ar(eps_), ar(phi_), ar(length_);
+    }
 
 private:
     const VerdictRules& rules_;
