@@ -2,8 +2,15 @@
 // sweeps give the unsharded table byte for byte.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <filesystem>
 #include <string>
+#include <thread>
 
 #include "app/sweep_table.hpp"
 #include "cli_helpers.hpp"
@@ -181,4 +188,64 @@ TEST(Sweep, FigureScenesShareOneCalibration) {
         }
     }
     EXPECT_GT(checked, 20);
+}
+
+// A sweep run again keeps the rows of finished runs, resumes checkpointed ones and reruns the
+// rest: killed with SIGTERM mid-way (its running run checkpoints, exit 75) and rerun, it writes
+// the table of an uninterrupted sweep, and a changed scene reruns every run.
+TEST(Sweep, RerunKeepsFinishedRowsResumesCheckpointsAndRerunsChangedScenes) {
+    const fs::path dir = scratch_dir("sweep_resume");
+    write_text(dir / "slow.yaml", "name: slow\nnumerics: {integrator: richardson_euler}\n"
+                                  "time: {end_s: 0.5, sample_interval_s: 1.0e-3}\n");
+    // About 1 s a run, so that the second is still running when the signal comes.
+    write_text(dir / "s.sweep.yaml", "name: s\nscene: slow.yaml\ngrid:\n  machine.speed_m_per_min: [1300, 1350, 1400]\n");
+    const CommandResult whole = run_opendraw(dir, "sweep s.sweep.yaml --out whole --jobs 1", 300);
+    ASSERT_EQ(whole.exit_code, 0) << whole.output;
+    const std::string table = read_text(dir / "whole" / "table.csv");
+
+    // Again: nothing runs.
+    CommandResult again = run_opendraw(dir, "sweep s.sweep.yaml --out whole --jobs 1", 300);
+    ASSERT_EQ(again.exit_code, 0) << again.output;
+    EXPECT_NE(again.output.find("3 runs finished earlier (rows kept), 0 resumed from checkpoints, 0 run now"),
+              std::string::npos) << again.output;
+    EXPECT_EQ(read_text(dir / "whole" / "table.csv"), table);
+
+    // Stopped with SIGTERM once the second run has started.
+    const pid_t pid = fork();
+    if (pid == 0) {
+        if (chdir(dir.c_str()) != 0) _exit(127);
+        const int devnull = open("/dev/null", O_WRONLY);
+        dup2(devnull, 1), dup2(devnull, 2);
+        execl(OPENDRAW_BIN, OPENDRAW_BIN, "sweep", "s.sweep.yaml", "--out", "parts", "--jobs", "1", static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    const fs::path second = dir / "parts" / "runs" / "001" / "timeseries.csv.partial";
+    for (int i = 0; i < 3000 && !(fs::exists(second) && fs::file_size(second) > 2000); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    kill(pid, SIGTERM);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    ASSERT_EQ(WEXITSTATUS(status), 75);
+    EXPECT_FALSE(fs::exists(dir / "parts" / "table.csv"));
+    EXPECT_TRUE(fs::exists(dir / "parts" / "runs" / "000" / "row.csv"));
+    EXPECT_TRUE(fs::exists(dir / "parts" / "runs" / "001" / "checkpoint.bin"));
+    EXPECT_FALSE(fs::exists(dir / "parts" / "runs" / "002" / "timeseries.csv.partial"));  // never started
+    const std::string first_rows = read_text(dir / "parts" / "runs" / "000" / "timeseries.csv");
+    CommandResult rest = run_opendraw(dir, "sweep s.sweep.yaml --out parts --jobs 1", 300);
+    ASSERT_EQ(rest.exit_code, 0) << rest.output;
+    EXPECT_NE(rest.output.find("1 runs finished earlier (rows kept), 1 resumed from checkpoints, 1 run now"),
+              std::string::npos) << rest.output;
+    EXPECT_EQ(read_text(dir / "parts" / "table.csv"), table);
+    EXPECT_EQ(read_text(dir / "parts" / "runs" / "001" / "timeseries.csv"),
+              read_text(dir / "whole" / "runs" / "001" / "timeseries.csv"));
+    EXPECT_EQ(read_text(dir / "parts" / "runs" / "000" / "timeseries.csv"), first_rows);
+
+    // A changed scene: every run again, and its resolved scene is recorded.
+    CommandResult changed = run_opendraw(dir, "sweep s.sweep.yaml --out parts --jobs 1 --set machine.draw=0.031", 300);
+    ASSERT_EQ(changed.exit_code, 0) << changed.output;
+    EXPECT_EQ(changed.output.find("finished earlier"), std::string::npos) << changed.output;
+    EXPECT_NE(read_text(dir / "parts" / "table.csv"), table);
+    EXPECT_NE(read_text(dir / "parts" / "runs" / "002" / "scene.yaml").find("draw: 0.031"), std::string::npos);
+    fs::remove_all(dir);
 }

@@ -8,6 +8,8 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -18,6 +20,7 @@
 #include "app/sweep_figures.hpp"
 #include "app/sweep_table.hpp"
 #include "observe/atomic_file.hpp"
+#include "observe/checkpoint_file.hpp"
 #include "scene/loader.hpp"
 #include "scene/sweep_loader.hpp"
 
@@ -37,7 +40,29 @@ struct Outcome {
     bool done = false;
     int exit_code = 0;
     std::string row, message;
+    enum class How { ran, resumed, reused, not_started } how = How::ran;
 };
+
+// <run folder>/row.csv: the run's table row, under a line naming what made it (the resolved
+// scene's hash, the build, pictures or not, the table's columns and the run's label). A rerun
+// of the sweep keeps a row whose line matches and runs again where it does not.
+constexpr const char* kRowFile = "row.csv";
+
+std::string row_identity(const Sweep& sweep, const SweepRun& run, const Scene& scene, bool render) {
+    const std::string table = sweep_table_header(sweep) + run.label + "\n" + std::to_string(run.index);
+    return "# opendraw sweep row: scene " + hex64(scene_hash(scene)) + " build " + build_id() + " pictures " +
+           (render && scene.outputs.any_image() ? "1" : "0") + " table " + hex64(fnv1a64(table)) + "\n";
+}
+
+// The row of a finished run of the same identity, if its folder holds one.
+std::optional<std::string> finished_row(const fs::path& run_dir, const std::string& identity) {
+    std::ifstream in(run_dir / kRowFile, std::ios::binary);
+    if (!in) return std::nullopt;
+    const std::string text(std::istreambuf_iterator<char>(in), {});
+    if (text.compare(0, identity.size(), identity) != 0 || text.size() == identity.size() || text.back() != '\n')
+        return std::nullopt;
+    return text.substr(identity.size());
+}
 
 void say(bool quiet, const std::string& line) {
     if (!quiet) std::printf("%s\n", line.c_str());
@@ -118,6 +143,12 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
         for (std::size_t k; (k = next++) < mine.size();) {
             const SweepRun& run = *mine[k];
             Outcome& out = outcomes[k];
+            if (checkpoint_requested() || interrupt_requested()) {  // stopping: start nothing new
+                out.exit_code = checkpoint_requested() ? kCheckpointedExit : interrupted_exit_code();
+                out.how = Outcome::How::not_started;
+                out.done = true;
+                continue;
+            }
             try {
                 Scene scene = load_scene(sweep.scene_path, run.sets);
                 scene.name = sweep.name + "/" + sweep_run_dir(sweep, "", run.index).filename().string();
@@ -125,16 +156,49 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
                 fs::create_directories(run_dir);
                 const FolderLock run_lock(run_dir, FolderLock::Mode::exclusive,
                                           this_process_text("opendraw sweep " + args.scene_path));
+                const std::string identity = row_identity(sweep, run, scene, args.render);
+                if (const std::optional<std::string> row = finished_row(run_dir, identity)) {
+                    out.row = *row;
+                    out.how = Outcome::How::reused;
+                    out.message = "run " + std::to_string(run.index) + " (" + run.label + "): finished earlier, row kept";
+                    out.done = true;
+                    ++finished;
+                    continue;
+                }
+                fs::remove(run_dir / kRowFile);
+                write_file_atomically(run_dir / "scene.yaml", "# the resolved scene of this run; " + identity.substr(2) +
+                                                                 scene.resolved_yaml + "\n");
                 RunStatsObserver stats;
                 SceneRunOptions opts;
                 opts.quiet = true;
                 opts.render = args.render;
                 opts.progress = false;
+                opts.progress_log_every_s = args.progress == ProgressMode::log ? kProgressLogSeconds : 0.0;
                 opts.report_failure = false;  // the sweep reports each run's failure itself
                 opts.observers = {&stats};
-                const SceneRun r = run_open_draw(scene, run_dir, opts);
+                const fs::path checkpoint = run_dir / kCheckpointFile;
+                SceneRun r;
+                if (fs::exists(checkpoint)) {
+                    opts.resume = true;
+                    try {
+                        r = run_open_draw(scene, run_dir, opts);
+                        out.how = Outcome::How::resumed;
+                    } catch (const CheckpointError& e) {  // of another scene or build: the run starts again
+                        {
+                            const std::lock_guard lock(print);
+                            std::fprintf(stderr, "run %d (%s): %s; running it again\n", run.index, run.label.c_str(), e.what());
+                        }
+                        fs::remove(checkpoint);
+                        opts.resume = false;
+                        stats = RunStatsObserver();
+                    }
+                }
+                if (!opts.resume) r = run_open_draw(scene, run_dir, opts);
                 out.exit_code = r.exit_code;
-                if (!is_interrupted_exit_code(r.exit_code)) out.row = sweep_table_row(sweep, run, r.result, stats.stats());
+                if (!is_interrupted_exit_code(r.exit_code) && r.exit_code != kCheckpointedExit) {
+                    out.row = sweep_table_row(sweep, run, r.result, stats.stats());
+                    write_file_atomically(run_dir / kRowFile, identity + out.row);
+                }
                 char line[400];
                 const std::string who = run.member >= 0 ? " member " + std::to_string(run.member) : "";
                 std::snprintf(line, sizeof line, "run %d (%s%s): %s (verdict %s) at t = %.4g s, eps_T = %.5f, phi1 = %.2f deg",
@@ -142,6 +206,8 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
                               r.result.t_end_s, r.result.final_state.eps_T, r.result.final_state.phi1_deg);
                 out.message = line;
                 if (r.exit_code == 3) out.message += ": " + r.result.message;
+                if (r.exit_code == kCheckpointedExit) out.message = "run " + std::to_string(run.index) + " (" + run.label +
+                                                                    "): checkpointed at t = " + format_number(r.result.t_end_s) + " s";
             } catch (const FolderBusy& e) {  // the same run in another process (the same shard twice)
                 out.exit_code = 2;
                 out.message = "run " + std::to_string(run.index) + " (" + run.label + "): " + e.what();
@@ -168,6 +234,23 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
     for (std::thread& t : pool) t.join();
 
     int code = 0;
+    long reused = 0, resumed = 0, checkpointed = 0, not_started = 0;
+    for (const Outcome& o : outcomes) {
+        reused += o.how == Outcome::How::reused;
+        resumed += o.how == Outcome::How::resumed;
+        not_started += o.how == Outcome::How::not_started;
+        checkpointed += o.exit_code == kCheckpointedExit && o.how != Outcome::How::not_started;
+    }
+    if (reused + resumed > 0)
+        say(args.quiet, "sweep " + sweep.name + ": " + std::to_string(reused) + " runs finished earlier (rows kept), " +
+                            std::to_string(resumed) + " resumed from checkpoints, " +
+                            std::to_string(static_cast<long>(mine.size()) - reused - resumed - not_started) + " run now");
+    if (checkpointed + not_started > 0 && checkpoint_requested()) {
+        std::fprintf(stderr, "sweep %s: stopped on %s: %ld runs checkpointed, %ld not started; the same command "
+                     "continues (finished runs keep their rows)\n",
+                     sweep.name.c_str(), checkpoint_signal_name(), checkpointed, not_started);
+        return kCheckpointedExit;
+    }
     for (const Outcome& o : outcomes) {
         if (is_interrupted_exit_code(o.exit_code)) code = o.exit_code;
         else if ((o.exit_code == 1 || o.exit_code == 2) && !is_interrupted_exit_code(code)) code = o.exit_code;
