@@ -106,6 +106,11 @@ set(OPENDRAW_COST_medium 10000)
 set(OPENDRAW_COST_long 20000)
 set(OPENDRAW_COST_stress 5000)
 set(OPENDRAW_COST_fuzz 4000)
+# "slurm": opendraw's job scripts on a real one-node Slurm that the test starts and stops
+# (scripts/test.sh --slurm; skipped, exit 77, only where it cannot start).
+add_test(NAME Slurm.ShardsMergeAndRequeueOnARealSlurm
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/slurm_cluster_test.sh $<TARGET_FILE:opendraw>)
+set_tests_properties(Slurm.ShardsMergeAndRequeueOnARealSlurm PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 1500)
 foreach(kind medium long stress fuzz)
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${kind}_*.cpp)
   if(tests)

@@ -5,15 +5,17 @@ set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config libeigen3-dev libyaml-cpp-dev
           libgtest-dev libgmock-dev libpng-dev libosmesa6-dev libglm-dev libavcodec-dev
           libavformat-dev libavutil-dev libswscale-dev libfreetype-dev libcairo2-dev fonts-dejavu-core ffmpeg)
-# `--bench` adds what the benchmarks need beyond the main build: Boost odeint and SUNDIALS CVODE
-# for the library peers.
-if [ "${1:-}" = "--bench" ]; then
-  packages+=(libboost-dev libsundials-dev)
-fi
-# `--fuzz` adds clang and its libFuzzer and sanitizer runtimes (scripts/fuzz.sh, scripts/sanitize.sh).
-if [ "${1:-}" = "--fuzz" ]; then
-  packages+=(clang libclang-rt-14-dev)
-fi
+for option in "$@"; do
+  case "$option" in
+    # What the benchmarks need beyond the main build: Boost odeint and SUNDIALS CVODE for the peers.
+    --bench) packages+=(libboost-dev libsundials-dev) ;;
+    # clang and its libFuzzer and sanitizer runtimes (scripts/fuzz.sh, scripts/sanitize.sh).
+    --fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    # A one-node Slurm for the slurm label (tests/slurm/), and python3 for its free ports.
+    --slurm) packages+=(slurm-wlm munge python3) ;;
+    *) echo "usage: bash scripts/install-deps.sh [--bench] [--fuzz] [--slurm]" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

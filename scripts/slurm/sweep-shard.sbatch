@@ -34,7 +34,8 @@ while :; do
   kill -0 "$pid" 2>/dev/null || break
 done
 if [ "$rc" -eq 75 ]; then
-  echo "opendraw-shard: checkpointed; requeueing task $SLURM_ARRAY_TASK_ID (job $SLURM_JOB_ID)"
-  scontrol requeue "$SLURM_JOB_ID"
+  echo "opendraw-shard: checkpointed; requeueing task ${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}"
+  # This task alone: the array's id would requeue its other tasks too.
+  scontrol requeue "${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}"
 fi
 exit "$rc"
