@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <regex>
 #include <vector>
 
 #include "cli_helpers.hpp"
@@ -171,4 +172,21 @@ TEST(Cli, ValidateAcceptsTheShippedScenes) {
         const CommandResult r = run_opendraw(OPENDRAW_SOURCE_DIR, "validate scenes/" + e.path().filename().string());
         EXPECT_EQ(r.exit_code, 0) << e.path() << "\n" << r.output;
     }
+}
+
+// --progress=log prints a line per interval for batch logs, terminal or not; bad modes are exit 2.
+TEST(Cli, ProgressLogLinesInABatchLog) {
+    const fs::path dir = scratch_dir("progress");
+    write_text(dir / "s.yaml", "name: p\nnumerics: {integrator: richardson_euler}\ntime: {end_s: 2.5, sample_interval_s: 1.0e-3}\n");
+    const CommandResult r = run_opendraw(dir, "run s.yaml --no-render --progress=log:1 --quiet", 300);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::regex line(R"(progress p: t = [0-9.e+-]+ / 2\.5 s \([0-9.]+%\), elapsed [0-9]+ s, ETA [0-9]+ s\n)");
+    const auto lines = std::distance(std::sregex_iterator(r.output.begin(), r.output.end(), line), std::sregex_iterator());
+    EXPECT_GE(lines, 1) << r.output;  // a run of about 3 s at one line a second
+    for (const char* bad : {"--progress=loud", "--progress=log:0", "--progress=log:x"}) {
+        const CommandResult b = run_opendraw(dir, std::string("run s.yaml --no-render ") + bad);
+        EXPECT_EQ(b.exit_code, 2) << bad;
+        EXPECT_NE(b.output.find("valid:"), std::string::npos) << b.output;
+    }
+    fs::remove_all(dir);
 }

@@ -33,7 +33,12 @@ while :; do
   rc=$?
   kill -0 "$pid" 2>/dev/null || break
 done
-if [ "$rc" -eq 75 ]; then
+# A task requeued this often makes no progress (a time limit shorter than one checkpoint's work):
+# it stops, and the same sbatch line submitted again continues it.
+max_requeues=${OPENDRAW_MAX_REQUEUES:-20}
+if [ "$rc" -eq 75 ] && [ "${SLURM_RESTART_COUNT:-0}" -ge "$max_requeues" ]; then
+  echo "opendraw-shard: checkpointed after $max_requeues requeues; not requeueing again (OPENDRAW_MAX_REQUEUES)"
+elif [ "$rc" -eq 75 ]; then
   echo "opendraw-shard: checkpointed; requeueing task ${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}"
   # This task alone: the array's id would requeue its other tasks too.
   scontrol requeue "${SLURM_ARRAY_JOB_ID}_${SLURM_ARRAY_TASK_ID}"

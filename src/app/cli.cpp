@@ -60,8 +60,13 @@ CliArgs parse_cli(int argc, const char* const* argv) {
             const std::string mode = arg == "--progress" ? value(arg) : arg.substr(11);
             if (mode == "tty") a.progress = ProgressMode::tty;
             else if (mode == "log") a.progress = ProgressMode::log;
-            else if (mode == "off") a.progress = ProgressMode::off;
-            else throw CliError("--progress '" + mode + "': valid: tty (a line on a terminal, the default), log, off");
+            else if (mode.rfind("log:", 0) == 0) {
+                a.progress = ProgressMode::log;
+                a.progress_log_s = parse_count("--progress log:SECONDS", mode.substr(4), 1, 86400);
+            } else if (mode == "off") a.progress = ProgressMode::off;
+            else
+                throw CliError("--progress '" + mode +
+                               "': valid: tty (a line on a terminal, the default), log (a line every 30 s), log:SECONDS, off");
         }
         else if (sweep && arg == "--render") a.render = true;
         else if (sweep && arg == "--merge") a.merge = true;

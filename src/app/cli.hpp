@@ -12,10 +12,9 @@ struct CliError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-// tty: a progress line on a terminal (none in a pipe); log: a line every kProgressLogSeconds, for
-// batch logs; off: none.
+// tty: a progress line on a terminal (none in a pipe); log: a line every progress_log_s (30 s
+// unless log:SECONDS), for batch logs; off: none.
 enum class ProgressMode { tty, log, off };
-inline constexpr double kProgressLogSeconds = 30.0;
 
 struct CliArgs {
     std::string command;  // run | validate | sweep
@@ -26,6 +25,7 @@ struct CliArgs {
     bool quiet = false;
     bool resume = false;  // run only: continue from the checkpoint in the output folder
     ProgressMode progress = ProgressMode::tty;
+    double progress_log_s = 30.0;
     // sweep only
     bool render = false;
     bool merge = false;

@@ -266,7 +266,7 @@ int run_command(const CliArgs& args) {
     opts.render = !args.no_render;
     opts.resume = args.resume;
     opts.progress = args.progress == ProgressMode::tty;
-    opts.progress_log_every_s = args.progress == ProgressMode::log ? kProgressLogSeconds : 0.0;
+    opts.progress_log_every_s = args.progress == ProgressMode::log ? args.progress_log_s : 0.0;
     try {
         return run_open_draw(scene, dir, opts).exit_code;
     } catch (const CheckpointError& e) {  // checked before any output file is touched

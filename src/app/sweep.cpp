@@ -173,7 +173,7 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
                 opts.quiet = true;
                 opts.render = args.render;
                 opts.progress = false;
-                opts.progress_log_every_s = args.progress == ProgressMode::log ? kProgressLogSeconds : 0.0;
+                opts.progress_log_every_s = args.progress == ProgressMode::log ? args.progress_log_s : 0.0;
                 opts.report_failure = false;  // the sweep reports each run's failure itself
                 opts.observers = {&stats};
                 const fs::path checkpoint = run_dir / kCheckpointFile;

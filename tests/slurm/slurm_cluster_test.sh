@@ -30,6 +30,7 @@ mkdir -p "$T/state" "$T/spool" "$T/log" "$T/work"
 pids=()
 cleanup() {
   local rc=$?
+  cd /  # out of the folder this removes (and out of the processes matched below)
   for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
   for _ in 1 2 3 4 5 6 7 8 9 10; do
     alive=0
@@ -38,8 +39,20 @@ cleanup() {
     sleep 0.5
   done
   for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null || true; done
-  # Job scripts still running (a failed case) go with their daemons.
-  pkill -9 -f "$T/" 2>/dev/null || true
+  # Job scripts, their opendraw and the step daemons still running (a failed or stopped case) go
+  # too: every process whose working folder, command line or open files are in this test's
+  # folder, and nothing else.
+  for pass in 1 2; do
+    for d in /proc/[0-9]*; do
+      p=${d#/proc/}
+      [ "$p" = $$ ] && continue
+      if readlink "$d/cwd" 2>/dev/null | grep -q "^$T" || tr '\0' ' ' <"$d/cmdline" 2>/dev/null | grep -q "$T/" ||
+        ls -l "$d/fd" 2>/dev/null | grep -q "$T/"; then
+        kill -9 "$p" 2>/dev/null || true
+      fi
+    done
+    sleep 0.5
+  done
   if [ $rc -ne 0 ] && [ $rc -ne 77 ]; then
     echo "--- logs ($T/log) ---"
     tail -n 20 "$T"/log/* "$T"/work/*/slurm-*.out 2>/dev/null || true
@@ -83,6 +96,9 @@ TaskPlugin=task/none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 SchedulerType=sched/backfill
+# Schedule every 2 s: a requeued job must start when it becomes eligible, or it starts late with
+# the end time of its planned start, and the time-limit signal comes at once.
+SchedulerParameters=sched_interval=2,bf_interval=2
 MpiDefault=none
 ReturnToService=2
 JobCompType=jobcomp/none
@@ -110,13 +126,14 @@ done
 echo "slurm 22.05 up on $host (ports $ctld_port, $slurmd_port) in $T"
 
 job_state() { scontrol show job "$1" -o 2>/dev/null | grep -o 'JobState=[A-Z_]*' | head -n 1 | cut -d= -f2; }
-# Waits for job $1 to end, at most $2 seconds; prints its state.
+# Waits for job $1 to end, at most $2 seconds; sets $state. It runs in this shell (not in $(...)),
+# so that a signal to the test is handled within a second and the cleanup runs.
 wait_job() {
-  local id=$1 limit=$2 start=$SECONDS s
+  local id=$1 limit=$2 start=$SECONDS
   while :; do
-    s=$(job_state "$id")
-    case "$s" in COMPLETED | FAILED | CANCELLED | TIMEOUT | NODE_FAIL | OUT_OF_MEMORY | DEADLINE) echo "$s"; return ;; esac
-    if [ $((SECONDS - start)) -gt "$limit" ]; then echo "TIMEOUT_WAITING($s)"; return; fi
+    state=$(job_state "$id")
+    case "$state" in COMPLETED | FAILED | CANCELLED | TIMEOUT | NODE_FAIL | OUT_OF_MEMORY | DEADLINE) return ;; esac
+    if [ $((SECONDS - start)) -gt "$limit" ]; then state="still $state after $limit s"; return; fi
     sleep 1
   done
 }
@@ -143,7 +160,7 @@ YAML
 array=$(sbatch --parsable --array=0-3 --cpus-per-task=1 --time=5 "$root/scripts/slurm/sweep-shard.sbatch" map.sweep.yaml 4 --out cluster)
 merge=$(sbatch --parsable --dependency="afterok:$array" "$root/scripts/slurm/sweep-merge.sbatch" map.sweep.yaml --out cluster)
 "$opendraw" sweep map.sweep.yaml --out local --quiet
-state=$(wait_job "$merge" 240)
+wait_job "$merge" 240
 [ "$state" = COMPLETED ] || fail "case 1: the merge job ended $state"
 cmp local/table.csv cluster/table.csv || fail "case 1: the merged table differs from the local run's"
 [ -f cluster/map.png ] || fail "case 1: the merge drew no map"
@@ -164,9 +181,9 @@ grid:
   machine.speed_m_per_min: [1400, 1500]
 YAML
 array=$(sbatch --parsable --array=0-1 --cpus-per-task=1 --time=1 --signal=B:USR1@40 \
-  "$root/scripts/slurm/sweep-shard.sbatch" req.sweep.yaml 2 --out cluster)
+  "$root/scripts/slurm/sweep-shard.sbatch" req.sweep.yaml 2 --out cluster --progress=log:10)
 merge=$(sbatch --parsable --dependency="afterok:$array" "$root/scripts/slurm/sweep-merge.sbatch" req.sweep.yaml --out cluster)
-state=$(wait_job "$merge" 900)
+wait_job "$merge" 900
 [ "$state" = COMPLETED ] || fail "case 2: the merge job ended $state"
 logs=$(cat slurm-*.out)
 checkpoints=$(grep -c 'checkpointed at t =' <<<"$logs" || true)
