@@ -1,5 +1,6 @@
 // Frames per second of rendering alone, encoding alone and the full run (simulation, rendering
-// and encoding concurrently) for a 720p 4x-MSAA movie. Measured side by side in one process;
+// and encoding concurrently) for a 720p 4x-MSAA movie, and the floor: a frame that only clears,
+// resolves and reads back the MSAA buffer at the same size. Measured side by side in one process;
 // quote the ratios, absolute numbers on these machines drift by ~1.3x between runs.
 #include <chrono>
 #include <cstdio>
@@ -8,6 +9,7 @@
 
 #include "app/image_outputs.hpp"
 #include "encode/mp4.hpp"
+#include "render/gl_context.hpp"
 #include "render/renderer.hpp"
 #include "sim/simulation.hpp"
 
@@ -64,6 +66,19 @@ int main(int argc, char** argv) {
     }
     const double render_s = seconds(t0);
 
+    // The floor, in the same process: clear, resolve and read back only.
+    double floor_s = 0;
+    {
+        GlContext gl(1280, 720, scene.render.msaa_samples);
+        t0 = Clock::now();
+        for (std::size_t i = 0; i < collect.frames.size(); ++i) {
+            gl.begin_frame(0.1f, 0.1f, 0.1f);
+            const Image img = gl.end_frame();
+            if (img.width != 1280) return 1;
+        }
+        floor_s = seconds(t0);
+    }
+
     t0 = Clock::now();
     {
         Mp4Writer mp4(dir / "encode_only.mp4", Mp4Settings{1280, 720, 30, preset, 20, 1});
@@ -81,7 +96,7 @@ int main(int argc, char** argv) {
     const double full_s = seconds(t0);
 
     const double n = static_cast<double>(images.size());
-    const double render_fps = n / render_s, encode_fps = n / encode_s, full_fps = n / full_s;
+    const double render_fps = n / render_s, encode_fps = n / encode_s, full_fps = n / full_s, floor_fps = n / floor_s;
     const double slower = std::min(render_fps, encode_fps);
     std::printf("| stage (%zu frames, 1280x720, 4x MSAA, x264 %s) | fps | vs slower stage |\n", images.size(),
                 preset.c_str());
@@ -89,6 +104,8 @@ int main(int argc, char** argv) {
     std::printf("| rendering alone | %.1f | %.2f |\n", render_fps, render_fps / slower);
     std::printf("| encoding alone | %.1f | %.2f |\n", encode_fps, encode_fps / slower);
     std::printf("| full run (simulate + render + encode) | %.1f | %.2f |\n", full_fps, full_fps / slower);
+    std::printf("\nfloor (clear, resolve, read back): %.1f fps; rendering is %.2f of the floor's rate\n", floor_fps,
+                render_fps / floor_fps);
     fs::remove_all(dir);
     return 0;
 }
