@@ -59,10 +59,18 @@ int main(int argc, char** argv) {
     Renderer renderer(geo, render_settings_for(scene, 1280, 720));
     std::vector<std::pair<double, double>> history;
     std::vector<Image> images;
+    for (const Snapshot& s : collect.frames) {  // the encoder's input (not timed)
+        history.emplace_back(s.t_s, s.eps_T);
+        images.push_back(renderer.render({&s, &history}));
+    }
+    // Rendering alone, each frame dropped before the next as the movie worker does (keeping them
+    // all would time the page faults of 2.7 MB of fresh memory a frame, about 2 ms).
+    history.clear();
     auto t0 = Clock::now();
     for (const Snapshot& s : collect.frames) {
         history.emplace_back(s.t_s, s.eps_T);
-        images.push_back(renderer.render({&s, &history}));
+        const Image img = renderer.render({&s, &history});
+        if (img.width != 1280) return 1;
     }
     const double render_s = seconds(t0);
 
@@ -72,7 +80,7 @@ int main(int argc, char** argv) {
         GlContext gl(1280, 720, scene.render.msaa_samples);
         t0 = Clock::now();
         for (std::size_t i = 0; i < collect.frames.size(); ++i) {
-            gl.begin_frame(0.1f, 0.1f, 0.1f);
+            gl.begin_frame(0.1f, 0.1f, 0.1f, false);  // colour only, as the side view
             const Image img = gl.end_frame();
             if (img.width != 1280) return 1;
         }

@@ -63,12 +63,12 @@ GlContext::~GlContext() {
 // Several contexts (movie and snapshot sizes) may live on one thread.
 void GlContext::make_current() { OSMesaMakeCurrent(context_, osmesa_buffer_.data(), GL_UNSIGNED_BYTE, 16, 16); }
 
-void GlContext::begin_frame(float r, float g, float b) {
+void GlContext::begin_frame(float r, float g, float b, bool depth) {
     make_current();
     glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
     glViewport(0, 0, width_, height_);
     glClearColor(r, g, b, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClear(GL_COLOR_BUFFER_BIT | (depth ? GL_DEPTH_BUFFER_BIT : 0));
 }
 
 Image GlContext::end_frame() {
@@ -76,17 +76,17 @@ Image GlContext::end_frame() {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+    // RGBA: llvmpipe's own layout, a copy (GL_RGB takes a converting path about 15x slower).
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, readback_.data());
     Image img(width_, height_);
     for (int y = 0; y < height_; ++y) {
         const std::uint8_t* src = readback_.data() + static_cast<std::size_t>(height_ - 1 - y) * width_ * 4;
         std::uint8_t* dst = img.pixel(0, y);
-        for (int x = 0; x < width_; ++x) {
-            dst[3 * x] = src[4 * x];
-            dst[3 * x + 1] = src[4 * x + 1];
-            dst[3 * x + 2] = src[4 * x + 2];
-        }
+        // A word per pixel, its alpha byte overwritten by the next pixel's red (a byte loop took
+        // about 2.5 ms of a 1280x720 frame, as long as the resolve).
+        for (int x = 0; x + 1 < width_; ++x) std::memcpy(dst + 3 * x, src + 4 * x, 4);
+        std::memcpy(dst + 3 * (width_ - 1), src + 4 * (width_ - 1), 3);
     }
     return img;
 }

@@ -19,7 +19,8 @@ public:
     GlContext& operator=(const GlContext&) = delete;
 
     void make_current();
-    void begin_frame(float r, float g, float b);  // make current, bind the MSAA target, clear it
+    // Make current, bind the MSAA target, clear its colour (and its depth if the frame uses it).
+    void begin_frame(float r, float g, float b, bool depth = true);
     Image end_frame();                            // resolve, read back, flip to top-down rows
     int width() const { return width_; }
     int height() const { return height_; }

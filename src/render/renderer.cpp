@@ -109,7 +109,7 @@ struct Renderer::Impl {
     GlContext gl;
     Colormap cmap;
     FontAtlas font, font_small, font_title;
-    unsigned flat_prog = 0, text_prog = 0, lit_prog = 0;
+    unsigned flat_prog = 0, text_prog = 0, lit_prog = 0, outside_rolls_prog = 0;
     unsigned vao2d = 0, vbo2d = 0, vao_text = 0, vbo_text = 0, vao3d = 0, vbo3d = 0;
     unsigned atlas_tex[3] = {0, 0, 0};
 
@@ -119,6 +119,7 @@ struct Renderer::Impl {
           font_small(FontAtlas::default_font_path(), std::max(9, s.height / 52)),
           font_title(FontAtlas::default_font_path(), std::max(12, s.height / 30)) {
         flat_prog = build_program("flat.vert", "flat.frag");
+        outside_rolls_prog = build_program("outside_rolls.vert", "outside_rolls.frag");
         text_prog = build_program("text.vert", "text.frag");
         lit_prog = build_program("lit.vert", "lit.frag");
         vertex_array(vao2d, vbo2d, {2, 4});        // position, colour
@@ -169,6 +170,7 @@ struct Renderer::Impl {
         glDeleteVertexArrays(1, &vao3d);
         glDeleteTextures(3, atlas_tex);
         glDeleteProgram(flat_prog);
+        glDeleteProgram(outside_rolls_prog);
         glDeleteProgram(text_prog);
         glDeleteProgram(lit_prog);
     }
@@ -221,14 +223,54 @@ struct Renderer::Impl {
         return frame_open_draw(geo.L, geo.r1, geo.r2, s.x_m, s.y_m, static_cast<double>(set.width) / set.height);
     }
 
-    // One roll: dark interior, a shaded rim band and surface marks turning with the roll.
-    void roll(Batch2D& b, double cx, double cy, double r, double angle, const ViewBox& box) {
-        const double band = 0.06 * r;
+    static constexpr double kRimBand = 0.06;  // of the radius
+
+    // The background around the rolls, on a frame cleared to their inside colour: most of the
+    // side view is roll, so this writes a fraction of the samples that painting the rolls' insides
+    // over a background would. The cut is at the middle of the rim band, which hides its pixel
+    // steps as long as half the band is a few pixels wide (else the caller paints the insides).
+    void background_outside_rolls(const ViewBox& box, const glm::mat4& world) {
+        const double cut1 = (1.0 - 0.5 * kRimBand) * geo.r1, cut2 = (1.0 - 0.5 * kRimBand) * geo.r2;
+        // Quads over the view's columns that can hold background: in the view's rows a roll of
+        // cut radius c about x0 covers at least |x - x0| < h, h its half chord at the row farthest
+        // from the centre line (0 if a row misses it). The shader drops what the rolls cover.
+        const double far = std::max(std::abs(box.y0), std::abs(box.y1));
+        const auto half_chord = [&](double c) { return far < c ? std::sqrt(c * c - far * far) : 0.0; };
+        const double h1 = half_chord(cut1), h2 = half_chord(cut2);
+        Batch2D q;
+        const double columns[3][2] = {{box.x0, -h1}, {h1, geo.L - h2}, {geo.L + h2, box.x1}};
+        for (const auto& c : columns) {
+            const double x0 = std::max(box.x0, c[0]), x1 = std::min(box.x1, c[1]);
+            if (x1 > x0) q.rect(x0, box.y0, x1, box.y1, kBackground);
+        }
+        if (q.v.empty()) return;
+        glUseProgram(outside_rolls_prog);
+        glUniformMatrix4fv(glGetUniformLocation(outside_rolls_prog, "transform"), 1, GL_FALSE, glm::value_ptr(world));
+        glUniform4f(glGetUniformLocation(outside_rolls_prog, "rolls"), 0.0f, static_cast<float>(cut1),
+                    static_cast<float>(geo.L), static_cast<float>(cut2));
+        glBindVertexArray(vao2d);
+        glBindBuffer(GL_ARRAY_BUFFER, vbo2d);
+        glBufferData(GL_ARRAY_BUFFER, q.v.size() * sizeof(float), q.v.data(), GL_STREAM_DRAW);
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(q.v.size() / 6));
+    }
+    // True if the cut's pixel steps stay under the rim band of both rolls: half the band at
+    // least 4 pixels wide.
+    bool cut_hidden_by_rims(double px) const { return 0.5 * kRimBand * std::min(geo.r1, geo.r2) >= 4.0 * px; }
+
+    // One roll: dark interior (unless the frame has it already), a shaded rim band and surface
+    // marks turning with the roll.
+    void roll(Batch2D& b, double cx, double cy, double r, double angle, const ViewBox& box, bool paint_inside) {
+        const double band = kRimBand * r;
         const double ri = r - band;
-        b.disc(cx, cy, ri + 1e-4 * r, kRollInner, 1024);
-        // The rim band is finely divided (its chords must stay well under a pixel at this zoom),
-        // so only the part near the view is generated.
-        const int segments = 8192;
+        // The interior needs no fine edge: the rim band is drawn over it. A 64-gon around the
+        // circle of radius ri reaches at most 0.12 % of ri past it, well inside the band.
+        constexpr int kInteriorSegments = 64;
+        if (paint_inside) b.disc(cx, cy, ri / std::cos(kPi / kInteriorSegments) + 1e-4 * r, kRollInner, kInteriorSegments);
+        // The rim band's chords stay within a sixteenth of a pixel of the circle (a quarter of the
+        // MSAA samples' spacing), so the polygon draws as the circle would; only the part near the
+        // view is generated.
+        const double px_m = box.width() / set.width;
+        const int segments = std::clamp(static_cast<int>(std::ceil(kPi / std::acos(1.0 - px_m / 16.0 / r))), 64, 8192);
         for (int i = 0; i < segments; ++i) {
             const double a0 = 2 * kPi * i / segments, a1 = 2 * kPi * (i + 1) / segments;
             const double mx = cx + r * std::cos(0.5 * (a0 + a1)), my = cy + r * std::sin(0.5 * (a0 + a1));
@@ -364,8 +406,17 @@ struct Renderer::Impl {
         const double px = box.width() / set.width;
         const glm::mat4 world = glm::ortho(box.x0, box.x1, box.y0, box.y1);
         Batch2D w;
-        roll(w, 0.0, 0.0, geo.r1, s.roll1_angle_rad, box);
-        roll(w, geo.L, 0.0, geo.r2, s.roll2_angle_rad, box);
+        // Painter's order, no depth test; cleared to the rolls' inside colour when the background
+        // is painted around them.
+        const bool cut = cut_hidden_by_rims(px);
+        gl.begin_frame(cut ? kRollInner.r : kBackground.r, cut ? kRollInner.g : kBackground.g,
+                       cut ? kRollInner.b : kBackground.b, false);
+        // The background and the world batch are opaque: drawn without blending, which would
+        // cost a read of the target per sample and give the same bytes.
+        glDisable(GL_BLEND);
+        if (cut) background_outside_rolls(box, world);
+        roll(w, 0.0, 0.0, geo.r1, s.roll1_angle_rad, box, !cut);
+        roll(w, geo.L, 0.0, geo.r2, s.roll2_angle_rad, box, !cut);
         const double half = std::max(0.5 * geo.thickness_m * set.thickness_exaggeration, 1.5 * px);
         web(w, s, half);
         if (set.node_dots)
@@ -388,6 +439,7 @@ struct Renderer::Impl {
         const double ax = s.x_m[s.nodes - 1], ay = s.y_m[s.nodes - 1];
         w.ring(ax, ay, 8 * px, 2.5 * px, kAttach);
         draw2d(w, world);
+        glEnable(GL_BLEND);
 
         // Pixel-space overlay: labels, HUD, colour bar, inset.
         const glm::mat4 pixels = glm::ortho(0.0f, static_cast<float>(set.width), static_cast<float>(set.height), 0.0f);
@@ -506,9 +558,13 @@ Renderer::Renderer(const RenderGeometry& geometry, const RenderSettings& setting
 Renderer::~Renderer() = default;
 
 Image Renderer::render(const FrameInput& frame) {
-    impl_->gl.begin_frame(kBackground.r, kBackground.g, kBackground.b);
-    if (impl_->set.view == ViewKind::side) impl_->side_view(frame);
-    else impl_->perspective_view(frame);
+    // The side view clears the frame itself (its clear colour depends on the view).
+    if (impl_->set.view == ViewKind::side) {
+        impl_->side_view(frame);
+    } else {
+        impl_->gl.begin_frame(kBackground.r, kBackground.g, kBackground.b, true);
+        impl_->perspective_view(frame);
+    }
     return impl_->gl.end_frame();
 }
 
