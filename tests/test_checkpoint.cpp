@@ -29,6 +29,9 @@ using namespace opendraw;
 using opendraw::testing::read_text;
 using opendraw::testing::run_opendraw;
 using opendraw::testing::scratch_dir;
+using opendraw::testing::signal_and_wait;
+using opendraw::testing::start_opendraw;
+using opendraw::testing::wait_for_file;
 using opendraw::testing::write_text;
 
 namespace {
@@ -165,20 +168,11 @@ TEST(Checkpoint, PeriodicCheckpointsChangeNothingAndSurviveAKill) {
     write_text(dir / "never.yaml", "name: ckc\ntime: {end_s: 0.5, sample_interval_s: 1.0e-4}\nnumerics: {integrator: richardson_euler}\n"
                                    "outputs: {checkpoint_every_s: 0}\n");
     ASSERT_EQ(run_opendraw(dir, "run never.yaml --out never --no-render --quiet", 120).exit_code, 0);
-    const pid_t pid = fork();
-    if (pid == 0) {
-        if (chdir(dir.c_str()) != 0) _exit(127);
-        const int devnull = open("/dev/null", O_WRONLY);
-        dup2(devnull, 1), dup2(devnull, 2);
-        execl(OPENDRAW_BIN, OPENDRAW_BIN, "run", "s.yaml", "--out", "killed", "--no-render", static_cast<char*>(nullptr));
-        _exit(127);
-    }
+    const pid_t pid = start_opendraw(dir, {"run", "s.yaml", "--out", "killed", "--no-render"});
     const fs::path checkpoint = dir / "killed" / kCheckpointFile;
-    for (int i = 0; i < 1000 && !fs::exists(checkpoint); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    wait_for_file(checkpoint, 0, 10);
     std::this_thread::sleep_for(std::chrono::milliseconds(120));
-    kill(pid, SIGKILL);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    const int status = signal_and_wait(pid, SIGKILL);
     ASSERT_TRUE(fs::exists(checkpoint)) << "no periodic checkpoint was written";
     if (WIFSIGNALED(status)) {  // else the run finished first, and removed its checkpoint: too fast a host
         const auto r = run_opendraw(dir, "run s.yaml --out killed --no-render --resume --quiet", 120);
@@ -197,20 +191,9 @@ TEST(Checkpoint, SigtermThenResumeOnTheCommandLine) {
     const fs::path dir = scratch_dir("ck_cli");
     write_text(dir / "s.yaml", "name: ckt\ntime: {end_s: 2, sample_interval_s: 1.0e-3}\nnumerics: {integrator: richardson_euler}\n");
     ASSERT_EQ(run_opendraw(dir, "run s.yaml --out whole --no-render --quiet", 300).exit_code, 0);
-    const pid_t pid = fork();
-    if (pid == 0) {
-        if (chdir(dir.c_str()) != 0) _exit(127);
-        const int devnull = open("/dev/null", O_WRONLY);
-        dup2(devnull, 1), dup2(devnull, 2);
-        execl(OPENDRAW_BIN, OPENDRAW_BIN, "run", "s.yaml", "--out", "parts", "--no-render", static_cast<char*>(nullptr));
-        _exit(127);
-    }
-    const fs::path partial = dir / "parts" / "timeseries.csv.partial";
-    for (int i = 0; i < 1000 && !(fs::exists(partial) && fs::file_size(partial) > 5000); ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    kill(pid, SIGTERM);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    const pid_t pid = start_opendraw(dir, {"run", "s.yaml", "--out", "parts", "--no-render"});
+    wait_for_file(dir / "parts" / "timeseries.csv.partial", 5000, 10);
+    const int status = signal_and_wait(pid, SIGTERM);
     ASSERT_TRUE(WIFEXITED(status));
     ASSERT_EQ(WEXITSTATUS(status), kCheckpointedExit);
     auto r = run_opendraw(dir, "run s.yaml --out parts --no-render", 60);

@@ -200,20 +200,10 @@ TEST(HostileInput, SignalsStopARunCleanly) {
         write_text(dir / "s.yaml", "name: s\ntime: {end_s: 20, sample_interval_s: 1.0e-3}\nnumerics: {integrator: richardson_euler}\n");
         fs::create_directories(dir / "out");
         write_text(dir / "out" / "timeseries.csv", "the previous, complete rows\n");
-        const pid_t pid = fork();
-        if (pid == 0) {
-            if (chdir(dir.c_str()) != 0) _exit(127);
-            const int devnull = open("/dev/null", O_WRONLY);
-            dup2(devnull, 1), dup2(devnull, 2);
-            execl(OPENDRAW_BIN, OPENDRAW_BIN, "run", "s.yaml", "--out", "out", "--no-render", static_cast<char*>(nullptr));
-            _exit(127);
-        }
+        const pid_t pid = start_opendraw(dir, {"run", "s.yaml", "--out", "out", "--no-render"});
         const fs::path partial = dir / "out" / "timeseries.csv.partial";
-        for (int i = 0; i < 400 && !(fs::exists(partial) && fs::file_size(partial) > 2000); ++i) ::usleep(20000);
-        ASSERT_TRUE(fs::exists(partial)) << "the run never started";
-        kill(pid, sig);
-        int status = 0;
-        waitpid(pid, &status, 0);
+        ASSERT_TRUE(wait_for_file(partial, 2000, 8)) << "the run never started";
+        const int status = signal_and_wait(pid, sig);
         ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal " << sig << " instead of stopping";
         EXPECT_EQ(WEXITSTATUS(status), checkpoints ? 75 : 128 + sig) << "signal " << sig;
         EXPECT_EQ(read_text(dir / "out" / "timeseries.csv"), "the previous, complete rows\n");

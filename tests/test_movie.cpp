@@ -93,23 +93,12 @@ TEST(Movie, InterruptKeepsThePreviousMovieAndLeavesAPlayableIncompleteOne) {
                "outputs:\n  movie: {fps: 30, sim_seconds_per_video_second: 0.01, width: 640, height: 360}\n");
     fs::create_directories(dir / "out");
     write_text(dir / "out" / "movie.mp4", "the previous, complete movie\n");
-    const pid_t pid = fork();
-    if (pid == 0) {
-        chdir(dir.c_str());
-        const int devnull = open("/dev/null", O_WRONLY);
-        dup2(devnull, 1), dup2(devnull, 2);
-        execl(OPENDRAW_BIN, OPENDRAW_BIN, "run", "m.yaml", "--out", "out", static_cast<char*>(nullptr));
-        _exit(127);
-    }
+    const pid_t pid = start_opendraw(dir, {"run", "m.yaml", "--out", "out"});
     // Wait until a few frames are in the partial movie, then interrupt.
     // The encoded segments go to a packets file until the movie is finished.
     const fs::path partial = dir / "out" / "movie.mp4.partial", packets = dir / "out" / "movie.mp4.partial.packets";
-    for (int i = 0; i < 400 && !(fs::exists(packets) && fs::file_size(packets) > 20000); ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    ASSERT_TRUE(fs::exists(packets)) << "the run never started its movie";
-    kill(pid, SIGINT);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    ASSERT_TRUE(wait_for_file(packets, 20000, 20)) << "the run never started its movie";
+    const int status = signal_and_wait(pid, SIGINT);
     EXPECT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 130);
     EXPECT_EQ(read_text(dir / "out" / "movie.mp4"), "the previous, complete movie\n");

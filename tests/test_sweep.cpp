@@ -211,20 +211,9 @@ TEST(Sweep, RerunKeepsFinishedRowsResumesCheckpointsAndRerunsChangedScenes) {
     EXPECT_EQ(read_text(dir / "whole" / "table.csv"), table);
 
     // Stopped with SIGTERM once the second run has started.
-    const pid_t pid = fork();
-    if (pid == 0) {
-        if (chdir(dir.c_str()) != 0) _exit(127);
-        const int devnull = open("/dev/null", O_WRONLY);
-        dup2(devnull, 1), dup2(devnull, 2);
-        execl(OPENDRAW_BIN, OPENDRAW_BIN, "sweep", "s.sweep.yaml", "--out", "parts", "--jobs", "1", static_cast<char*>(nullptr));
-        _exit(127);
-    }
-    const fs::path second = dir / "parts" / "runs" / "001" / "timeseries.csv.partial";
-    for (int i = 0; i < 3000 && !(fs::exists(second) && fs::file_size(second) > 2000); ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    kill(pid, SIGTERM);
-    int status = 0;
-    waitpid(pid, &status, 0);
+    const pid_t pid = start_opendraw(dir, {"sweep", "s.sweep.yaml", "--out", "parts", "--jobs", "1"});
+    wait_for_file(dir / "parts" / "runs" / "001" / "timeseries.csv.partial", 2000, 30);
+    const int status = signal_and_wait(pid, SIGTERM);
     ASSERT_TRUE(WIFEXITED(status));
     ASSERT_EQ(WEXITSTATUS(status), 75);
     EXPECT_FALSE(fs::exists(dir / "parts" / "table.csv"));
