@@ -55,6 +55,7 @@ struct Item {
 };
 
 constexpr std::size_t kMaxQueuedPictures = 12;  // bounds memory; the simulation waits beyond it
+constexpr std::size_t kMaxQueuedImages = 4;     // rendered frames waiting for the encoder
 // The movie is encoded in segments of this much video; a resumed run re-renders the frames of
 // the segment it stopped in (at most this many) from their snapshots.
 constexpr int kSegmentSeconds = 2;
@@ -88,18 +89,29 @@ struct ImageOutputs::Impl {
 
     long barriers = 0;  // barrier items the worker has reached
 
+    // The worker renders; the encoder thread encodes what it rendered, so the two overlap.
+    std::deque<Image> to_encode;
+    bool encoding = false, encoder_end = false;
+
     // The worker's own (read by save() only at a barrier, when it is idle).
-    std::optional<Mp4Writer> mp4;
     std::optional<Mp4Position> mp4_resume;  // where a resumed movie goes on
     std::vector<std::pair<double, double>> history;
-    std::vector<PendingFrame> pending;
+    std::vector<PendingFrame> pending;  // the frames of the open segment
+    long movie_frames = 0;              // handed to the encoder, the resumed movie's included
     std::thread worker;
+    // The encoder thread's own (read after drain() or once it has stopped).
+    std::optional<Mp4Writer> mp4;
+    std::thread encoder;
 
     Impl(const Scene& s, const fs::path& d)
         : scene(s), dir(d), want_mp4(s.outputs.movie.enabled && s.outputs.movie.format != MovieFormat::png),
           want_png(s.outputs.movie.enabled && s.outputs.movie.format != MovieFormat::mp4),
           mp4_partial(d / "movie.mp4.partial"), frames_partial(d / "frames.partial") {
+        start();
+    }
+    void start() {
         worker = std::thread([this] { run(); });
+        if (want_mp4) encoder = std::thread([this] { encode(); });
     }
     struct Deferred {};  // the caller starts the worker
     Impl(const Scene& s, const fs::path& d, Deferred)
@@ -124,13 +136,7 @@ struct ImageOutputs::Impl {
             shown = &seen;
         }
         const FrameInput in{&snap, shown};
-        const Image img = renderer->render(in);
-        if (want_mp4) {
-            if (!mp4) mp4.emplace(mp4_partial, mp4_settings(), mp4_resume ? &*mp4_resume : nullptr);
-            mp4->add_frame(img);
-            if (mp4->segment_start().frames == mp4->frames_written()) pending.clear();
-            else pending.push_back(PendingFrame{snap, history_size});
-        }
+        Image img = renderer->render(in);
         if (want_png && !again) {
             if (frames == 0) {
                 fs::remove_all(frames_partial);
@@ -140,9 +146,46 @@ struct ImageOutputs::Impl {
             std::snprintf(name, sizeof name, "frame_%05ld.png", frames);
             write_png(frames_partial / name, img);
         }
+        if (want_mp4) {
+            // Segments end at whole multiples of their length (a resumed movie starts at one).
+            ++movie_frames;
+            if (movie_frames % mp4_settings().segment_frames == 0) pending.clear();
+            else pending.push_back(PendingFrame{snap, history_size});
+            std::unique_lock lock(mutex);
+            changed.wait(lock, [&] { return to_encode.size() < kMaxQueuedImages || error; });
+            if (!error) to_encode.push_back(std::move(img));
+            changed.notify_all();
+        }
         if (!again) {
             std::lock_guard lock(mutex);
             ++frames;
+        }
+    }
+
+    void encode() {
+        try {
+            for (;;) {
+                Image img;
+                {
+                    std::unique_lock lock(mutex);
+                    changed.wait(lock, [&] { return !to_encode.empty() || encoder_end || error; });
+                    if (to_encode.empty() || error) return;  // the end, once everything is encoded
+                    img = std::move(to_encode.front());
+                    to_encode.pop_front();
+                    encoding = true;
+                    changed.notify_all();
+                }
+                if (!mp4) mp4.emplace(mp4_partial, mp4_settings(), mp4_resume ? &*mp4_resume : nullptr);
+                mp4->add_frame(img);
+                std::lock_guard lock(mutex);
+                encoding = false;
+                changed.notify_all();
+            }
+        } catch (...) {
+            std::lock_guard lock(mutex);
+            error = std::current_exception();
+            encoding = false;
+            changed.notify_all();
         }
     }
 
@@ -210,18 +253,28 @@ struct ImageOutputs::Impl {
         const long target = barriers + 1;
         queue.push_back(Item{ItemKind::barrier, {}, 0, 0});
         changed.notify_all();
-        changed.wait(lock, [&] { return barriers >= target || error; });
+        changed.wait(lock, [&] { return (barriers >= target && to_encode.empty() && !encoding) || error; });
         if (error) std::rethrow_exception(error);
     }
 
+    // Stops the worker, then the encoder once it has encoded what the worker handed it.
     void stop_worker() {
-        if (!worker.joinable()) return;
-        {
-            std::lock_guard lock(mutex);
-            queue.push_back(Item{ItemKind::end, {}, 0, 0});
-            changed.notify_all();
+        if (worker.joinable()) {
+            {
+                std::lock_guard lock(mutex);
+                queue.push_back(Item{ItemKind::end, {}, 0, 0});
+                changed.notify_all();
+            }
+            worker.join();
         }
-        worker.join();
+        if (encoder.joinable()) {
+            {
+                std::lock_guard lock(mutex);
+                encoder_end = true;
+                changed.notify_all();
+            }
+            encoder.join();
+        }
     }
 };
 
@@ -245,7 +298,8 @@ void ImageOutputs::restore(ArchiveReader& checkpoint) {
             checkpoint.fail(packets.string() + " is " + (ec ? "missing" : "shorter than recorded") +
                             "; the movie cannot be resumed");
     } else if (!m.pending.empty()) checkpoint.fail("corrupted (movie frames pending without a movie)");
-    if (!m.worker.joinable()) m.worker = std::thread([&m] { m.run(); });
+    if (has_mp4) m.movie_frames = at.frames;
+    if (!m.worker.joinable()) m.start();
 }
 
 void ImageOutputs::save(ArchiveWriter& ar) const {
