@@ -138,6 +138,20 @@ wait_job() {
   done
 }
 
+# Submits SWEEP as a job array of SHARDS tasks (sbatch options before --, opendraw's after it) and
+# its merge after them, into ./cluster, then waits for the merge at most LIMIT s; sets $state.
+run_sharded() {
+  local sweep=$1 shards=$2 limit=$3 array merge
+  shift 3
+  local sbatch_opts=()
+  while [ $# -gt 0 ] && [ "$1" != -- ]; do sbatch_opts+=("$1"); shift; done
+  [ $# -gt 0 ] && shift
+  array=$(sbatch --parsable --array=0-$((shards - 1)) --cpus-per-task=1 "${sbatch_opts[@]}" \
+    "$root/scripts/slurm/sweep-shard.sbatch" "$sweep" "$shards" --out cluster "$@")
+  merge=$(sbatch --parsable --dependency="afterok:$array" "$root/scripts/slurm/sweep-merge.sbatch" "$sweep" --out cluster)
+  wait_job "$merge" "$limit"
+}
+
 export OPENDRAW="$opendraw"
 cd "$T/work"
 
@@ -157,11 +171,9 @@ grid:
 plots:
   - {kind: map, name: map, x: machine.speed_m_per_min, y: machine.draw}
 YAML
-array=$(sbatch --parsable --array=0-3 --cpus-per-task=1 --time=5 "$root/scripts/slurm/sweep-shard.sbatch" map.sweep.yaml 4 --out cluster)
-merge=$(sbatch --parsable --dependency="afterok:$array" "$root/scripts/slurm/sweep-merge.sbatch" map.sweep.yaml --out cluster)
-"$opendraw" sweep map.sweep.yaml --out local --quiet
-wait_job "$merge" 240
+run_sharded map.sweep.yaml 4 240 --time=5
 [ "$state" = COMPLETED ] || fail "case 1: the merge job ended $state"
+"$opendraw" sweep map.sweep.yaml --out local --quiet
 cmp local/table.csv cluster/table.csv || fail "case 1: the merged table differs from the local run's"
 [ -f cluster/map.png ] || fail "case 1: the merge drew no map"
 echo "case 1: 4 shards and the merge: the merged table equals the local run's ($(wc -l <cluster/table.csv) lines)"
@@ -180,10 +192,7 @@ scene: long.yaml
 grid:
   machine.speed_m_per_min: [1400, 1500]
 YAML
-array=$(sbatch --parsable --array=0-1 --cpus-per-task=1 --time=1 --signal=B:USR1@40 \
-  "$root/scripts/slurm/sweep-shard.sbatch" req.sweep.yaml 2 --out cluster --progress=log:10)
-merge=$(sbatch --parsable --dependency="afterok:$array" "$root/scripts/slurm/sweep-merge.sbatch" req.sweep.yaml --out cluster)
-wait_job "$merge" 900
+run_sharded req.sweep.yaml 2 900 --time=1 --signal=B:USR1@40 -- --progress=log:10
 [ "$state" = COMPLETED ] || fail "case 2: the merge job ended $state"
 logs=$(cat slurm-*.out)
 checkpoints=$(grep -c 'checkpointed at t =' <<<"$logs" || true)
