@@ -4,6 +4,7 @@
 
 #include "scene/input_file.hpp"
 #include "scene/key_words.hpp"
+#include "scene/set_override.hpp"
 #include "scene/yaml_values.hpp"
 #include "scene/yaml_documents.hpp"
 
@@ -183,7 +184,6 @@ private:
     Where locate(const std::string& key, const YAML::Mark& mark) const;
     Where where_of(const std::string& key) const;
     YAML::Node parse_file() const;
-    void apply_override(YAML::Node root, const std::string& assignment);
 
     void read_map(const Field& section, std::initializer_list<Key> keys);
     void read_list(const Field& list, const std::string& expected, const std::string& valid, const Handler& read_item);
@@ -284,65 +284,6 @@ YAML::Node Loader::parse_file() const {
     if (!documents.first || documents.first.IsNull())
         throw SceneError(file_ + ": empty scene (no keys); valid: a map of scene keys, or {} for every default");
     return documents.first;
-}
-
-// Writes one "dotted.key=value" into the tree, so that it then passes every check a file value does.
-void Loader::apply_override(YAML::Node root, const std::string& assignment) {
-    const Where where{Where::set_option};
-    const std::size_t equals = assignment.find('=');
-    const std::string example = "a dotted key and a value, e.g. machine.speed_m_per_min=1600";
-    if (equals == std::string::npos) fail(where, assignment, "expected KEY=VALUE; valid: " + example);
-    const std::string key = assignment.substr(0, equals);
-
-    std::vector<std::string> segments(1);
-    for (char c : key) {
-        if (c == '.') segments.emplace_back();
-        else segments.back() += c;
-    }
-    if (std::any_of(segments.begin(), segments.end(), [](const std::string& s) { return s.empty(); }))
-        fail(where, key.empty() ? assignment : key, "empty key segment; valid: " + example);
-
-    YAML::Node value;
-    try {
-        value = YAML::Load(assignment.substr(equals + 1));
-    } catch (const YAML::Exception& e) {
-        fail(where, key,
-             "YAML syntax error in the value: " + e.msg + "; valid: a YAML value such as 1600, false or linear");
-    }
-
-    // Node handles rebind with reset(); `=` would overwrite the node they point at.
-    YAML::Node node = root;
-    std::string path;
-    for (std::size_t i = 0; i < segments.size(); ++i) {
-        const std::string parent = path.empty() ? "(document)" : path;
-        path = child_of(path, segments[i]);
-        YAML::Node child;
-        if (node.IsSequence()) {
-            const std::optional<std::size_t> index = to_index(segments[i]);
-            if (!index || *index >= node.size())
-                fail(where, path, "no such entry in " + parent + "; valid: " +
-                                      (node.size() == 0 ? "none, it is empty"
-                                                        : "indices 0.." + std::to_string(node.size() - 1)));
-            child.reset(node[*index]);
-        } else if (node.IsMap()) {
-            child.reset(node[segments[i]]);
-        } else {
-            fail(where, key, parent + " is a single value, not a section; valid: " + parent + "=VALUE");
-        }
-
-        if (i + 1 == segments.size()) {
-            child = value;
-            overridden_.insert(path);
-        } else if (!child.IsDefined() || child.IsNull()) {
-            // Missing sections are created, missing list entries are not: an index must exist.
-            if (to_index(segments[i + 1]))
-                fail(where, child_of(path, segments[i + 1]),
-                     "no such entry, " + path + " is empty; valid: indices of existing entries");
-            if (!child.IsDefined()) overridden_.insert(path);
-            child = YAML::Node(YAML::NodeType::Map);
-        }
-        node.reset(child);
-    }
 }
 
 void Loader::read_map(const Field& section, std::initializer_list<Key> keys) {
@@ -966,7 +907,13 @@ Scene Loader::load(const std::vector<std::string>& overrides) {
     YAML::Node root = parse_file();
     // A document that is not a map is reported by read_scene; overrides need a map to go into.
     if (root.IsMap())
-        for (const std::string& assignment : overrides) apply_override(root, assignment);
+        for (const std::string& assignment : overrides) {
+            try {
+                apply_set_override(root, assignment, overridden_);
+            } catch (const SetOverrideError& e) {
+                fail({Where::set_option}, e.key, e.what());
+            }
+        }
 
     scene_.source_file = file_;
     scene_.name = std::filesystem::path(file_).stem().string();
