@@ -9,90 +9,15 @@
 #include <initializer_list>
 #include <numbers>
 
+#include "render/draw_batch.hpp"
 #include "render/font.hpp"
 #include "render/gl.hpp"
 #include "render/gl_context.hpp"
+#include "render/overlays.hpp"
 
 namespace opendraw {
 
-namespace {
-
-constexpr double kPi = std::numbers::pi;
-
-struct Color {
-    float r, g, b, a = 1.0f;
-};
-const Color kBackground{0.075f, 0.082f, 0.102f};
-const Color kRollInner{0.26f, 0.28f, 0.31f};
-const Color kRollRimIn{0.36f, 0.39f, 0.43f};
-const Color kRollRimOut{0.68f, 0.71f, 0.76f};
-const Color kRollMark{0.13f, 0.14f, 0.16f};
-const Color kAnnotation{0.86f, 0.88f, 0.91f};
-const Color kRelease{1.0f, 1.0f, 1.0f};
-const Color kAttach{1.0f, 0.69f, 0.0f};
-const Color kBreak{1.0f, 0.16f, 0.36f};
-const Color kPanel{0.0f, 0.0f, 0.0f, 0.55f};
-const Color kText{0.93f, 0.94f, 0.96f};
-
-// Triangles with a colour per vertex: (x, y, r, g, b, a).
-struct Batch2D {
-    std::vector<float> v;
-    void vertex(double x, double y, const Color& c) {
-        v.insert(v.end(), {static_cast<float>(x), static_cast<float>(y), c.r, c.g, c.b, c.a});
-    }
-    void tri(double x0, double y0, double x1, double y1, double x2, double y2, const Color& c) {
-        vertex(x0, y0, c), vertex(x1, y1, c), vertex(x2, y2, c);
-    }
-    void quad(double ax, double ay, double bx, double by, double cx, double cy, double dx, double dy,
-              const Color& c) {  // a-b-c-d around
-        tri(ax, ay, bx, by, cx, cy, c);
-        tri(ax, ay, cx, cy, dx, dy, c);
-    }
-    void rect(double x0, double y0, double x1, double y1, const Color& c) { quad(x0, y0, x1, y0, x1, y1, x0, y1, c); }
-    void line(double x0, double y0, double x1, double y1, double width, const Color& c) {
-        const double dx = x1 - x0, dy = y1 - y0, len = std::hypot(dx, dy);
-        if (len <= 0) return;
-        const double nx = -dy / len * 0.5 * width, ny = dx / len * 0.5 * width;
-        quad(x0 + nx, y0 + ny, x1 + nx, y1 + ny, x1 - nx, y1 - ny, x0 - nx, y0 - ny, c);
-    }
-    void disc(double cx, double cy, double r, const Color& c, int segments = 24) {
-        for (int i = 0; i < segments; ++i) {
-            const double a0 = 2 * kPi * i / segments, a1 = 2 * kPi * (i + 1) / segments;
-            tri(cx, cy, cx + r * std::cos(a0), cy + r * std::sin(a0), cx + r * std::cos(a1), cy + r * std::sin(a1), c);
-        }
-    }
-    void ring(double cx, double cy, double r, double width, const Color& c, int segments = 32) {
-        for (int i = 0; i < segments; ++i) {
-            const double a0 = 2 * kPi * i / segments, a1 = 2 * kPi * (i + 1) / segments;
-            const double ri = r - 0.5 * width, ro = r + 0.5 * width;
-            quad(cx + ri * std::cos(a0), cy + ri * std::sin(a0), cx + ro * std::cos(a0), cy + ro * std::sin(a0),
-                 cx + ro * std::cos(a1), cy + ro * std::sin(a1), cx + ri * std::cos(a1), cy + ri * std::sin(a1), c);
-        }
-    }
-};
-
-// Triangles with normals for the perspective view: (x, y, z, nx, ny, nz, r, g, b, a).
-struct Batch3D {
-    std::vector<float> v;
-    void vertex(const glm::vec3& p, const glm::vec3& n, const Color& c) {
-        v.insert(v.end(), {p.x, p.y, p.z, n.x, n.y, n.z, c.r, c.g, c.b, c.a});
-    }
-    void quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& d, const glm::vec3& na,
-              const glm::vec3& nb, const glm::vec3& nc, const glm::vec3& nd, const Color& col) {
-        vertex(a, na, col), vertex(b, nb, col), vertex(c, nc, col);
-        vertex(a, na, col), vertex(c, nc, col), vertex(d, nd, col);
-    }
-};
-
-Color to_color(Rgb c) { return {c.r, c.g, c.b, 1.0f}; }
-
-std::string fixed(double v, int digits) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-    return buf;
-}
-
-}  // namespace
+using namespace render;
 
 std::vector<std::pair<double, double>> phi1_arc_points(double phi1_rad, double radius, int segments) {
     std::vector<std::pair<double, double>> pts;
@@ -317,87 +242,18 @@ struct Renderer::Impl {
         }
     }
 
-    void colour_bar(Batch2D& b, std::vector<GlyphQuadVertex>& text) {
-        const double W = set.width, H = set.height;
-        const double bw = std::round(H * 0.025), x0 = W - std::round(W * 0.05) - bw, y0 = std::round(H * 0.22),
-                     y1 = std::round(H * 0.72);
-        b.rect(x0 - 3, y0 - 3, x0 + bw + 3, y1 + 3, kPanel);
-        const int steps = 128;
-        for (int i = 0; i < steps; ++i) {
-            const double u0 = static_cast<double>(i) / steps, u1 = static_cast<double>(i + 1) / steps;
-            b.rect(x0, y1 - u1 * (y1 - y0), x0 + bw, y1 - u0 * (y1 - y0), to_color(cmap.at(0.5 * (u0 + u1))));
-        }
-        const float c[4] = {kText.r, kText.g, kText.b, 1.0f};
-        for (int k = 0; k <= 4; ++k) {
-            const double u = k / 4.0, y = y1 - u * (y1 - y0);
-            const double strain = set.strain_min + u * (set.strain_max - set.strain_min);
-            b.line(x0 - 6, y, x0, y, 1.5, kText);
-            const std::string label = fixed(100 * strain, 1) + "%";
-            font_small.layout(label, static_cast<float>(x0 - 10 - font_small.measure(label)),
-                              static_cast<float>(y + 0.35 * font_small.ascender()), c, text);
-        }
-        if (set.break_strain >= set.strain_min && set.break_strain <= set.strain_max) {
-            const double y = y1 - normalized(set.break_strain, set.strain_min, set.strain_max) * (y1 - y0);
-            b.line(x0 - 2, y, x0 + bw + 8, y, 3, kBreak);
-        }
-        const std::string title = "bond strain";
-        font_small.layout(title, static_cast<float>(x0 + bw / 2 - font_small.measure(title) / 2),
-                          static_cast<float>(y0 - 12), c, text);
+    // Pixel-space overlays over the view just drawn (src/render/overlays.cpp), then their batches.
+    void overlay(OverlayCanvas& canvas) {
+        draw_overlays(set.view, canvas);
+        const glm::mat4 pixels = glm::ortho(0.0f, static_cast<float>(set.width), static_cast<float>(set.height), 0.0f);
+        draw2d(canvas.lines, pixels);
+        draw_text(canvas.text, 0, pixels);
+        draw_text(canvas.small, 1, pixels);
+        draw_text(canvas.title, 2, pixels);
     }
 
-    void hud(Batch2D& b, std::vector<GlyphQuadVertex>& text, std::vector<GlyphQuadVertex>& title_text,
-             const Snapshot& s) {
-        const float c[4] = {kText.r, kText.g, kText.b, 1.0f};
-        const double pad = std::round(set.height * 0.03);
-        const std::vector<std::string> lines = {
-            "t = " + fixed(s.t_s, 6) + " s",
-            "εT = " + fixed(100 * s.eps_T, 3) + " %",
-            "εmax = " + fixed(100 * s.eps_max, 3) + " %",
-            "φ1 = " + fixed(s.phi1_deg, 2) + "°",
-            "nodes = " + std::to_string(s.nodes),
-        };
-        double width = font_title.measure(set.title);
-        for (const auto& l : lines) width = std::max(width, static_cast<double>(font.measure(l)));
-        const double lh = font.line_height();
-        b.rect(pad, pad, pad + width + 2 * pad * 0.6,
-               pad + font_title.line_height() + lh * lines.size() + pad * 0.8, kPanel);
-        double y = pad + pad * 0.4 + font_title.ascender();
-        font_title.layout(set.title, static_cast<float>(pad + pad * 0.6), static_cast<float>(y), c, title_text);
-        y += font_title.line_height() * 0.3 + lh;
-        for (const auto& l : lines) {
-            font.layout(l, static_cast<float>(pad + pad * 0.6), static_cast<float>(y), c, text);
-            y += lh;
-        }
-    }
-
-    void inset_plot(Batch2D& b, std::vector<GlyphQuadVertex>& text, const std::vector<std::pair<double, double>>& h) {
-        if (h.size() < 2) return;
-        const double W = set.width, H = set.height, pad = std::round(H * 0.03);
-        const double pw = std::round(W * 0.26), ph = std::round(H * 0.22);
-        const double x0 = pad, y1 = H - pad, x1 = x0 + pw, y0 = y1 - ph;
-        b.rect(x0, y0, x1, y1, kPanel);
-        const double ix0 = x0 + 0.14 * pw, ix1 = x1 - 0.04 * pw, iy0 = y0 + 0.16 * ph, iy1 = y1 - 0.16 * ph;
-        const double t0 = h.front().first, t1 = std::max(h.back().first, t0 + 1e-9);
-        double e_hi = set.break_strain * 1.1;
-        for (const auto& p : h) e_hi = std::max(e_hi, p.second);
-        const double e_lo = 0.0;
-        auto X = [&](double t) { return ix0 + (t - t0) / (t1 - t0) * (ix1 - ix0); };
-        auto Y = [&](double e) { return iy1 - (std::clamp(e, e_lo, e_hi) - e_lo) / (e_hi - e_lo) * (iy1 - iy0); };
-        b.line(ix0, iy1, ix1, iy1, 1.0, kAnnotation);
-        b.line(ix0, iy0, ix0, iy1, 1.0, kAnnotation);
-        for (double x = ix0; x < ix1; x += 12) b.line(x, Y(set.break_strain), std::min(x + 7, ix1), Y(set.break_strain), 1.5, kBreak);
-        // Decimate to about two points per pixel column.
-        const std::size_t stride = std::max<std::size_t>(1, h.size() / static_cast<std::size_t>(2 * (ix1 - ix0)));
-        for (std::size_t i = stride; i < h.size(); i += stride)
-            b.line(X(h[i - stride].first), Y(h[i - stride].second), X(h[i].first), Y(h[i].second), 2.0,
-                   to_color(cmap.at(0.75)));
-        const float c[4] = {kText.r, kText.g, kText.b, 1.0f};
-        font_small.layout("εT(t)", static_cast<float>(ix0 + 6), static_cast<float>(y0 + 0.13 * ph), c, text);
-        const std::string top = fixed(100 * e_hi, 1) + "%";
-        font_small.layout(top, static_cast<float>(ix0 - 4 - font_small.measure(top)), static_cast<float>(iy0 + 5), c, text);
-        font_small.layout("0%", static_cast<float>(ix0 - 4 - font_small.measure("0%")), static_cast<float>(iy1 + 5), c, text);
-        const std::string ts = fixed(t1, 3) + " s";
-        font_small.layout(ts, static_cast<float>(ix1 - font_small.measure(ts)), static_cast<float>(y1 - 0.03 * ph), c, text);
+    OverlayCanvas canvas(const FrameInput& in) {
+        return OverlayCanvas{geo, set, cmap, font, font_small, font_title, in, {}, 0, 0, {}, {}, {}, {}};
     }
 
     void side_view(const FrameInput& in) {
@@ -424,7 +280,7 @@ struct Renderer::Impl {
 
         // phi1: the arc from the line of centres to the release angle, outside roll 1.
         const double phi1 = s.phi1_deg * kPi / 180.0;
-        const double arc_r = geo.r1 + 34 * px;
+        const double arc_r = phi1_arc_radius(geo, px);
         const auto arc = phi1_arc_points(phi1, arc_r, 48);
         for (std::size_t i = 1; i < arc.size(); ++i)
             w.line(arc[i - 1].first, arc[i - 1].second, arc[i].first, arc[i].second, 2 * px, kAnnotation);
@@ -441,31 +297,12 @@ struct Renderer::Impl {
         draw2d(w, world);
         glEnable(GL_BLEND);
 
-        // Pixel-space overlay: labels, HUD, colour bar, inset.
-        const glm::mat4 pixels = glm::ortho(0.0f, static_cast<float>(set.width), static_cast<float>(set.height), 0.0f);
-        auto to_px = [&](double x, double y) {
-            return std::pair<float, float>(static_cast<float>((x - box.x0) / px),
-                                           static_cast<float>((box.y1 - y) / px));
+        OverlayCanvas c = canvas(in);
+        c.metres_per_px = px;
+        c.to_px = [&](double x, double y, double) {
+            return std::pair<float, float>(static_cast<float>((x - box.x0) / px), static_cast<float>((box.y1 - y) / px));
         };
-        Batch2D overlay;
-        std::vector<GlyphQuadVertex> text, small, title;
-        const float c[4] = {kText.r, kText.g, kText.b, 1.0f};
-        const auto [lx, ly] = to_px((arc_r + 10 * px) * std::cos(0.5 * phi1), (arc_r + 10 * px) * std::sin(0.5 * phi1));
-        font.layout("φ1 = " + fixed(s.phi1_deg, 2) + "°", lx + 4, ly + 0.35f * font.ascender(), c, text);
-        const auto [qx, qy] = to_px(ax, ay);
-        const float ca[4] = {kAttach.r, kAttach.g, kAttach.b, 1.0f};
-        font_small.layout("attach", qx - font_small.measure("attach") - 14, qy + 4, ca, small);
-        if (set.show_release_marker) {
-            const auto [rx, ry] = to_px(geo.r1 * std::cos(phi1), geo.r1 * std::sin(phi1));
-            font_small.layout("release", rx - font_small.measure("release") - 14, ry + 4, c, small);
-        }
-        colour_bar(overlay, small);
-        hud(overlay, text, title, s);
-        if (set.inset_plot && in.eps_T_history) inset_plot(overlay, small, *in.eps_T_history);
-        draw2d(overlay, pixels);
-        draw_text(text, 0, pixels);
-        draw_text(small, 1, pixels);
-        draw_text(title, 2, pixels);
+        overlay(c);
     }
 
     // Teaching view: a section of the web's width as a sheet between two cylinders.
@@ -511,44 +348,14 @@ struct Renderer::Impl {
         glEnable(GL_DEPTH_TEST);
         draw3d(b, proj * view);
         glDisable(GL_DEPTH_TEST);
-        const glm::mat4 pixels = glm::ortho(0.0f, static_cast<float>(set.width), static_cast<float>(set.height), 0.0f);
-        Batch2D overlay;
-        std::vector<GlyphQuadVertex> text, small, title;
-        colour_bar(overlay, small);
-        hud(overlay, text, title, s);
-        const float c[4] = {kText.r, kText.g, kText.b, 1.0f};
-        if (set.part_labels) {
-            const glm::mat4 pv = proj * view;
-            const auto to_px = [&](glm::vec3 p) {
-                const glm::vec4 q = pv * glm::vec4(p, 1.0f);
-                return glm::vec2((q.x / q.w * 0.5f + 0.5f) * set.width, (0.5f - q.y / q.w * 0.5f) * set.height);
-            };
-            const auto label = [&](const std::string& t, glm::vec3 at, float dx, float dy) {
-                const glm::vec2 p = to_px(at);
-                overlay.line(p.x, p.y, p.x + dx, p.y + dy, 1.5, kAnnotation);
-                const float x = dx < 0 ? p.x + dx - font.measure(t) - 4 : p.x + dx + 4;
-                font.layout(t, x, p.y + dy + 0.35f * font.ascender(), c, text);
-            };
-            const float r1 = static_cast<float>(geo.r1), L = static_cast<float>(geo.L);
-            const double phi1 = s.phi1_deg * kPi / 180.0;
-            const float h = static_cast<float>(0.12 * set.height);
-            // The rolls' names at the centres of their cut faces, which are always in view.
-            label("roll 1, surface speed v1", glm::vec3(0, 0, 0), -0.2f * h, -0.5f * h);
-            label("roll 2, v2 = v1 (1 + draw)", glm::vec3(L, 0, 0), -0.3f * h, -1.6f * h);
-            label("release point (adhesion lets go)",
-                  glm::vec3(r1 * std::cos(phi1), r1 * std::sin(phi1), half_w), -0.5f * h, 0.9f * h);
-            label("attach point", glm::vec3(s.x_m[s.nodes - 1], s.y_m[s.nodes - 1], half_w), 0.4f * h, 0.9f * h);
-            const int mid = s.nodes / 2;
-            label("free web: the open draw, stretched ~3 %", glm::vec3(s.x_m[mid], s.y_m[mid], half_w), 1.6f * h, 0.2f * h);
-        }
-        const std::string note = "3D cutaway: " + fixed(2 * half_w, 2) + " m of the " + fixed(geo.width_m, 1) + " m web width";
-        font_small.layout(note, static_cast<float>(set.width - font_small.measure(note) - 0.03 * set.height),
-                          static_cast<float>(set.height - 0.03 * set.height), c, small);
-        if (set.inset_plot && in.eps_T_history) inset_plot(overlay, small, *in.eps_T_history);
-        draw2d(overlay, pixels);
-        draw_text(text, 0, pixels);
-        draw_text(small, 1, pixels);
-        draw_text(title, 2, pixels);
+        OverlayCanvas c = canvas(in);
+        c.half_width_m = half_w;
+        const glm::mat4 pv = proj * view;
+        c.to_px = [&](double x, double y, double z) {
+            const glm::vec4 q = pv * glm::vec4(glm::vec3(x, y, z), 1.0f);
+            return std::pair<float, float>((q.x / q.w * 0.5f + 0.5f) * set.width, (0.5f - q.y / q.w * 0.5f) * set.height);
+        };
+        overlay(c);
     }
 };
 

@@ -1,0 +1,184 @@
+#include "render/overlays.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace opendraw::render {
+
+namespace {
+
+const float kTextRgba[4] = {kText.r, kText.g, kText.b, 1.0f};
+
+void colour_bar(OverlayCanvas& o) {
+    Batch2D& b = o.lines;
+    std::vector<GlyphQuadVertex>& text = o.small;
+    const RenderSettings& set = o.set;
+    const double W = set.width, H = set.height;
+    const double bw = std::round(H * 0.025), x0 = W - std::round(W * 0.05) - bw, y0 = std::round(H * 0.22),
+                 y1 = std::round(H * 0.72);
+    b.rect(x0 - 3, y0 - 3, x0 + bw + 3, y1 + 3, kPanel);
+    const int steps = 128;
+    for (int i = 0; i < steps; ++i) {
+        const double u0 = static_cast<double>(i) / steps, u1 = static_cast<double>(i + 1) / steps;
+        b.rect(x0, y1 - u1 * (y1 - y0), x0 + bw, y1 - u0 * (y1 - y0), to_color(o.cmap.at(0.5 * (u0 + u1))));
+    }
+    const float c[4] = {kText.r, kText.g, kText.b, 1.0f};
+    for (int k = 0; k <= 4; ++k) {
+        const double u = k / 4.0, y = y1 - u * (y1 - y0);
+        const double strain = set.strain_min + u * (set.strain_max - set.strain_min);
+        b.line(x0 - 6, y, x0, y, 1.5, kText);
+        const std::string label = fixed(100 * strain, 1) + "%";
+        o.font_small.layout(label, static_cast<float>(x0 - 10 - o.font_small.measure(label)),
+                          static_cast<float>(y + 0.35 * o.font_small.ascender()), c, text);
+    }
+    if (set.break_strain >= set.strain_min && set.break_strain <= set.strain_max) {
+        const double y = y1 - normalized(set.break_strain, set.strain_min, set.strain_max) * (y1 - y0);
+        b.line(x0 - 2, y, x0 + bw + 8, y, 3, kBreak);
+    }
+    const std::string title = "bond strain";
+    o.font_small.layout(title, static_cast<float>(x0 + bw / 2 - o.font_small.measure(title) / 2),
+                      static_cast<float>(y0 - 12), c, text);
+}
+
+void hud(OverlayCanvas& o) {
+    Batch2D& b = o.lines;
+    std::vector<GlyphQuadVertex>&text = o.text, &title_text = o.title;
+    const Snapshot& s = *o.in.web;
+    const RenderSettings& set = o.set;
+    const float c[4] = {kText.r, kText.g, kText.b, 1.0f};
+    const double pad = std::round(set.height * 0.03);
+    const std::vector<std::string> lines = {
+        "t = " + fixed(s.t_s, 6) + " s",
+        "εT = " + fixed(100 * s.eps_T, 3) + " %",
+        "εmax = " + fixed(100 * s.eps_max, 3) + " %",
+        "φ1 = " + fixed(s.phi1_deg, 2) + "°",
+        "nodes = " + std::to_string(s.nodes),
+    };
+    double width = o.font_title.measure(set.title);
+    for (const auto& l : lines) width = std::max(width, static_cast<double>(o.font.measure(l)));
+    const double lh = o.font.line_height();
+    b.rect(pad, pad, pad + width + 2 * pad * 0.6,
+           pad + o.font_title.line_height() + lh * lines.size() + pad * 0.8, kPanel);
+    double y = pad + pad * 0.4 + o.font_title.ascender();
+    o.font_title.layout(set.title, static_cast<float>(pad + pad * 0.6), static_cast<float>(y), c, title_text);
+    y += o.font_title.line_height() * 0.3 + lh;
+    for (const auto& l : lines) {
+        o.font.layout(l, static_cast<float>(pad + pad * 0.6), static_cast<float>(y), c, text);
+        y += lh;
+    }
+}
+
+void inset_plot(OverlayCanvas& o) {
+    Batch2D& b = o.lines;
+    std::vector<GlyphQuadVertex>& text = o.small;
+    const std::vector<std::pair<double, double>>& h = *o.in.eps_T_history;
+    const RenderSettings& set = o.set;
+    if (h.size() < 2) return;
+    const double W = set.width, H = set.height, pad = std::round(H * 0.03);
+    const double pw = std::round(W * 0.26), ph = std::round(H * 0.22);
+    const double x0 = pad, y1 = H - pad, x1 = x0 + pw, y0 = y1 - ph;
+    b.rect(x0, y0, x1, y1, kPanel);
+    const double ix0 = x0 + 0.14 * pw, ix1 = x1 - 0.04 * pw, iy0 = y0 + 0.16 * ph, iy1 = y1 - 0.16 * ph;
+    const double t0 = h.front().first, t1 = std::max(h.back().first, t0 + 1e-9);
+    double e_hi = set.break_strain * 1.1;
+    for (const auto& p : h) e_hi = std::max(e_hi, p.second);
+    const double e_lo = 0.0;
+    auto X = [&](double t) { return ix0 + (t - t0) / (t1 - t0) * (ix1 - ix0); };
+    auto Y = [&](double e) { return iy1 - (std::clamp(e, e_lo, e_hi) - e_lo) / (e_hi - e_lo) * (iy1 - iy0); };
+    b.line(ix0, iy1, ix1, iy1, 1.0, kAnnotation);
+    b.line(ix0, iy0, ix0, iy1, 1.0, kAnnotation);
+    for (double x = ix0; x < ix1; x += 12) b.line(x, Y(set.break_strain), std::min(x + 7, ix1), Y(set.break_strain), 1.5, kBreak);
+    // Decimate to about two points per pixel column.
+    const std::size_t stride = std::max<std::size_t>(1, h.size() / static_cast<std::size_t>(2 * (ix1 - ix0)));
+    for (std::size_t i = stride; i < h.size(); i += stride)
+        b.line(X(h[i - stride].first), Y(h[i - stride].second), X(h[i].first), Y(h[i].second), 2.0,
+               to_color(o.cmap.at(0.75)));
+    const float c[4] = {kText.r, kText.g, kText.b, 1.0f};
+    o.font_small.layout("εT(t)", static_cast<float>(ix0 + 6), static_cast<float>(y0 + 0.13 * ph), c, text);
+    const std::string top = fixed(100 * e_hi, 1) + "%";
+    o.font_small.layout(top, static_cast<float>(ix0 - 4 - o.font_small.measure(top)), static_cast<float>(iy0 + 5), c, text);
+    o.font_small.layout("0%", static_cast<float>(ix0 - 4 - o.font_small.measure("0%")), static_cast<float>(iy1 + 5), c, text);
+    const std::string ts = fixed(t1, 3) + " s";
+    o.font_small.layout(ts, static_cast<float>(ix1 - o.font_small.measure(ts)), static_cast<float>(y1 - 0.03 * ph), c, text);
+}
+
+// Side view: the phi1 value beside its arc.
+void phi1_label(OverlayCanvas& o) {
+    const Snapshot& s = *o.in.web;
+    const double px = o.metres_per_px, phi1 = s.phi1_deg * kPi / 180.0;
+    const double r = phi1_arc_radius(o.geo, px) + 10 * px;
+    const auto [lx, ly] = o.to_px(r * std::cos(0.5 * phi1), r * std::sin(0.5 * phi1), 0.0);
+    o.font.layout("φ1 = " + fixed(s.phi1_deg, 2) + "°", lx + 4, ly + 0.35f * o.font.ascender(), kTextRgba, o.text);
+}
+
+// Side view: names beside the attach and release rings.
+void attach_label(OverlayCanvas& o) {
+    const Snapshot& s = *o.in.web;
+    const auto [qx, qy] = o.to_px(s.x_m[s.nodes - 1], s.y_m[s.nodes - 1], 0.0);
+    const float ca[4] = {kAttach.r, kAttach.g, kAttach.b, 1.0f};
+    o.font_small.layout("attach", qx - o.font_small.measure("attach") - 14, qy + 4, ca, o.small);
+}
+
+void release_label(OverlayCanvas& o) {
+    const double phi1 = o.in.web->phi1_deg * kPi / 180.0;
+    const auto [rx, ry] = o.to_px(o.geo.r1 * std::cos(phi1), o.geo.r1 * std::sin(phi1), 0.0);
+    o.font_small.layout("release", rx - o.font_small.measure("release") - 14, ry + 4, kTextRgba, o.small);
+}
+
+// 3D view: the parts' names on leader lines, for teaching pictures.
+void part_labels(OverlayCanvas& o) {
+    const Snapshot& s = *o.in.web;
+    const auto label = [&](const std::string& t, double x, double y, double z, float dx, float dy) {
+        const auto [px, py] = o.to_px(x, y, z);
+        o.lines.line(px, py, px + dx, py + dy, 1.5, kAnnotation);
+        const float lx = dx < 0 ? px + dx - o.font.measure(t) - 4 : px + dx + 4;
+        o.font.layout(t, lx, py + dy + 0.35f * o.font.ascender(), kTextRgba, o.text);
+    };
+    const float r1 = static_cast<float>(o.geo.r1), L = static_cast<float>(o.geo.L), half_w = o.half_width_m;
+    const double phi1 = s.phi1_deg * kPi / 180.0;
+    const float h = static_cast<float>(0.12 * o.set.height);
+    // The rolls' names at the centres of their cut faces, which are always in view.
+    label("roll 1, surface speed v1", 0, 0, 0, -0.2f * h, -0.5f * h);
+    label("roll 2, v2 = v1 (1 + draw)", L, 0, 0, -0.3f * h, -1.6f * h);
+    label("release point (adhesion lets go)", r1 * std::cos(phi1), r1 * std::sin(phi1), half_w, -0.5f * h, 0.9f * h);
+    label("attach point", s.x_m[s.nodes - 1], s.y_m[s.nodes - 1], half_w, 0.4f * h, 0.9f * h);
+    const int mid = s.nodes / 2;
+    label("free web: the open draw, stretched ~3 %", s.x_m[mid], s.y_m[mid], half_w, 1.6f * h, 0.2f * h);
+}
+
+// 3D view: how much of the web's width the cutaway shows.
+void cutaway_note(OverlayCanvas& o) {
+    const RenderSettings& set = o.set;
+    const std::string note =
+        "3D cutaway: " + fixed(2 * o.half_width_m, 2) + " m of the " + fixed(o.geo.width_m, 1) + " m web width";
+    o.font_small.layout(note, static_cast<float>(set.width - o.font_small.measure(note) - 0.03 * set.height),
+                        static_cast<float>(set.height - 0.03 * set.height), kTextRgba, o.small);
+}
+
+bool always(const OverlayCanvas&) { return true; }
+
+}  // namespace
+
+// The one list: each view draws its entries in this order.
+const std::vector<Overlay>& overlays() {
+    static const std::vector<Overlay> list = {
+        {"phi1_label", true, false, always, phi1_label},
+        {"attach_label", true, false, always, attach_label},
+        {"release_label", true, false, [](const OverlayCanvas& o) { return o.set.show_release_marker; }, release_label},
+        {"colour_bar", true, true, always, colour_bar},
+        {"hud", true, true, always, hud},
+        {"part_labels", false, true, [](const OverlayCanvas& o) { return o.set.part_labels; }, part_labels},
+        {"cutaway_note", false, true, always, cutaway_note},
+        {"inset_plot", true, true,
+         [](const OverlayCanvas& o) { return o.set.inset_plot && o.in.eps_T_history != nullptr; }, inset_plot},
+    };
+    return list;
+}
+
+void draw_overlays(ViewKind view, OverlayCanvas& canvas) {
+    for (const Overlay& o : overlays())
+        if ((view == ViewKind::side ? o.side : o.three_d) && o.shown(canvas)) o.draw(canvas);
+}
+
+}  // namespace opendraw::render
