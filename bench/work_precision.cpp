@@ -654,7 +654,7 @@ std::vector<Row> scenario_target_pairs(Scene scene, double t_start, int pairs) {
 // Pointwise errors over 30 s mostly measure which attach sequence a run took (P15's history
 // dependence); the target's measure is the window mean of eps_T (1 s windows, as the figures'
 // running means).
-std::vector<Row> scenario_c() {
+std::vector<Row> scenario_c(bool seulex_only = false) {
     Scene s;
     s.name = "wp_c";
     s.machine.speed_m_per_s = 1600.0 / 60.0;
@@ -688,6 +688,11 @@ std::vector<Row> scenario_c() {
         if (run.result.status != "transient" && run.result.status != "steady") row.note += " status " + run.result.status;
         rows.push_back(row);
     };
+    if (seulex_only) {
+        // The ensembles' question: how loose may seulex's tolerance be on a long transient.
+        for (double rtol : {1e-3, 3e-4, 1e-4}) add("seulex k<=10", rtol, full_run(adaptive(IntegratorKind::seulex, 10, rtol)));
+        return rows;
+    }
     add("reference check: gbs k<=4", 1e-9, full_run(adaptive(IntegratorKind::gbs, 4, 1e-9)));
     {
         Scene r = s;
@@ -764,7 +769,10 @@ int main(int argc, char** argv) {
         print_table("(b) steady state with events, 0.2-0.3 s, N = 160, richardson_euler at 1e-9 s"
                     " (reference: gbs 6 lines, rtol 1e-11)", rows);
     }
-    if (which.find('c') != std::string::npos) {
+    if (which == "cs") {
+        const auto rows = scenario_c(true);
+        print_table("(c) Fig 13 transient, 30 s, N = 40, seulex alone (reference: gbs 6 lines, rtol 1e-10)", rows);
+    } else if (which.find('c') != std::string::npos) {
         const auto rows = scenario_c();
         print_table("(c) Fig 13 transient, 30 s, N = 40 (reference: gbs 6 lines, rtol 1e-10)", rows);
         plot("work_precision_c.png", "(c) Fig 13 transient, 30 s, N = 40", rows, {.wall_s = 2.0, .err = 1e-5});

@@ -4,20 +4,22 @@
 name: fig15_grammage
 scene: fig15_grammage.yaml
 set:
-  # The threshold figure as an ensemble (docs/ensembles.md): 6 members per case with 1 %
+  # The threshold figure as an ensemble (docs/ensembles.md): 5 members per case with 1 %
   # formation noise of grammage, E and roll-1 adhesion, running on past a break. A member stops
-  # at a runaway past phi1 -60 deg (the web length is no bound here: Fig 13's 4 s drop grows
-  # past 1 m and returns). No steady verdict ends one early: the plateau near phi1 = -40 deg
-  # that the drops pass through holds phi1, eps_T and the web length for more than 4 s and is
-  # left either way, so the settle window is 20 s: a steady verdict ends a member no sooner than
-  # 20 s after the inputs' last change.
+  # at a runaway once, after the inputs' last change, phi1 is below -60 deg or the free web is
+  # longer than 1.5 m (5x the steady web; recovering members stay under 1.05 m, failing ones
+  # pass 1.5 m within 3 s of the change: docs/ensembles.md). A steady verdict
+  # needs a settled 5 s window after the inputs' last change with a free web shorter than 0.5 m:
+  # the steady webs are 0.23-0.3 m, the slow plateau near phi1 = -40 deg that the drops pass
+  # through (and leave either way) holds its means for seconds with a web of 0.7-1.1 m.
   # rtol 1e-4 keeps the window means of eps_T within 1e-5 (bench (c)).
-  ensemble.members: 6
+  ensemble.members: 5
   ensemble.seed: 1
   ensemble.formation.cv: 0.01
   ensemble.stop_at_verdict: true
-  verdict.runaway_web_length_m: 100
-  verdict.settle_window_s: 20
+  verdict.runaway_web_length_m: 1.5
+  verdict.settle_window_s: 5
+  verdict.steady_web_length_max_m: 0.5
   numerics.rtol: 1.0e-4
 runs:
   - label: "5 s"

@@ -10,7 +10,7 @@ set:
   time.stop_at_break: true
   # Verdicts of the draw, not of the start-up from the straight web: the overshoot of the first
   # 20-40 ms crosses the break strain at high speeds, so the break and runaway tests start at
-  # 50 ms. Each cell is an ensemble of 6 members with 1 % formation noise (grammage, E and
+  # 50 ms. Each cell is an ensemble of 5 members with 1 % formation noise (grammage, E and
   # roll-1 adhesion, correlated over 5 cm of web); a member stops once its verdict is settled:
   # runaway when phi1 falls below -20 deg or the web passes 0.5 m (no steady state of these
   # runs lies below -1 deg or above 0.3 m), steady when 1.5 s of samples has settled (a drift of
@@ -22,7 +22,7 @@ set:
   verdict.runaway_web_length_m: 0.5
   verdict.settle_window_s: 1.5
   numerics.rtol: 1.0e-4
-  ensemble.members: 6
+  ensemble.members: 5
   ensemble.seed: 1
   ensemble.formation.cv: 0.01
   ensemble.formation.correlation_length_m: 0.05

@@ -1,4 +1,4 @@
-// The threshold figures as the shipped sweeps run them: ensembles of 6 members under the default
+// The threshold figures as the shipped sweeps run them: ensembles of 5 members under the default
 // integrator (issue 24, docs/ensembles.md). What these assert is what the last bits cannot move:
 // the fraction of members per verdict, where its 95 % Wilson interval lies against 50 %, and a
 // threshold bracketed by the cases on either side. Label "long": each runs a whole sweep.

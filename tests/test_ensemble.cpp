@@ -16,6 +16,7 @@
 #include "scene/loader.hpp"
 #include "scene/sweep_loader.hpp"
 #include "sim/simulation.hpp"
+#include "sim/status.hpp"
 
 namespace fs = std::filesystem;
 using namespace opendraw;
@@ -229,6 +230,25 @@ TEST(Verdict, AnOvershootOnlyAtStartUpIsNotABreakWhenTheStartUpIsExcluded) {
     EXPECT_LT(b.break_time_s, 0.0);
 }
 
+// A window settled in every mean is not steady when its web is longer than
+// verdict.steady_web_length_max_m: the slow plateau of Fig 13's drops (phi1 near -40 deg, a web
+// of 0.7-1.1 m) holds its means for seconds and is left either way.
+TEST(Verdict, ASettledWindowWithALongWebIsNotSteadyUnderTheLengthBound) {
+    std::vector<double> t, eps, phi, short_web, long_web;
+    for (int i = 0; i <= 500; ++i) {
+        t.push_back(10.0 + 0.01 * i);
+        eps.push_back(0.03 + 1e-6 * std::sin(0.1 * i));
+        phi.push_back(-40.0 + 0.01 * std::sin(0.05 * i));
+        short_web.push_back(0.27);
+        long_web.push_back(0.95);
+    }
+    const double draw = 0.03;
+    EXPECT_TRUE(settled_over_window(t, eps, phi, short_web, draw));
+    EXPECT_TRUE(settled_over_window(t, eps, phi, long_web, draw));  // no bound: the means alone
+    EXPECT_TRUE(settled_over_window(t, eps, phi, short_web, draw, 0.5));
+    EXPECT_FALSE(settled_over_window(t, eps, phi, long_web, draw, 0.5));
+}
+
 // ensemble.stop_at_verdict: a member stops once its verdict is settled: a break at once, a
 // runaway past its bound, a steady state once a settle window after the inputs' last change is.
 TEST(Verdict, AMemberStopsOnceItsVerdictIsSettled) {
@@ -249,6 +269,12 @@ TEST(Verdict, AMemberStopsOnceItsVerdictIsSettled) {
     const RunResult after = simulate(late, {});
     std::printf("after the drop: %s at %.3g s\n", after.verdict.c_str(), after.t_end_s);
     EXPECT_GE(after.t_end_s, 0.7);
+    // A web-length bound below the steady web (about 0.27 m here) leaves no window steady.
+    Scene short_bound = s;
+    short_bound.verdict.steady_web_length_max_m = 0.1;
+    const RunResult unsettled = simulate(short_bound, {});
+    EXPECT_FALSE(unsettled.stopped_at_verdict);
+    EXPECT_DOUBLE_EQ(unsettled.t_end_s, s.time.end_s);
     // A runaway bound that the start-up already passes (phi1 below 90 deg) ends the run at once.
     Scene bound = s;
     bound.verdict.runaway_phi1_deg = 89.0;

@@ -252,6 +252,13 @@ plot::Figure overlay(const SweepPlot& p, const Sweep& sweep, const fs::path& dir
     if (ensemble)
         fig.caption = "Each curve is the median of " + std::to_string(sweep.members) +
                       " ensemble members, over their 10-90 % band (bands.csv; the members' runs are in runs/). " +
+                      (scene.ensemble.stop_at_verdict
+                           ? "A curve ends once its members have stopped at their verdicts (runaway: φ_{1} below " +
+                                 fmt("%g", scene.verdict.runaway_phi1_deg) + "° or a free web longer than " +
+                                 fmt("%g", scene.verdict.runaway_web_length_m) +
+                                 " m after the inputs' last change; steady: a settled " +
+                                 fmt("%g", scene.verdict.settle_window_s) + " s window). "
+                           : std::string()) +
                       fig.caption;
     if (p.smooth_s > 0)
         fig.caption = "Curves are centred running means over " + fmt("%g", p.smooth_s * 1e3) +

@@ -601,6 +601,7 @@ void Loader::read_verdict(const Field& section) {
         {"runaway_phi1_deg", store(v.runaway_phi1_deg, {.lo = -180, .hi = 90, .unit = "deg"}), {"a runaway: phi1 below this after the inputs\' last change"}},
         {"runaway_web_length_m", store(v.runaway_web_length_m, above(0, "m")), {"a runaway: the free web longer than this after the inputs\' last change"}},
         {"settle_window_s", store(v.settle_window_s, above(0, "s")), {"the window whose first and last fifths must agree for a steady verdict"}},
+        {"steady_web_length_max_m", store(v.steady_web_length_max_m, or_inf(above(0, "m"))), {"a steady verdict also needs the window's mean free web shorter than this"}},
     });
 }
 

@@ -185,6 +185,9 @@ struct VerdictRules {
     double runaway_phi1_deg = -60.0;     // phi1 below this: runaway
     double runaway_web_length_m = 1.0;   // a free web longer than this (about 4x the steady one): runaway
     double settle_window_s = 2.0;        // stop_at_verdict: steady once the last window is settled after the inputs
+    // stop_at_verdict: a steady window's mean free web must also be shorter than this (a slow
+    // plateau with a long web is not the draw's steady state)
+    double steady_web_length_max_m = std::numeric_limits<double>::infinity();
 };
 
 struct Buckling {

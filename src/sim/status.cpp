@@ -25,7 +25,8 @@ std::string classify_run(const std::vector<double>& t, const std::vector<double>
 }
 
 bool settled_over_window(const std::vector<double>& t, const std::vector<double>& eps,
-                         const std::vector<double>& phi, const std::vector<double>& length, double draw) {
+                         const std::vector<double>& phi, const std::vector<double>& length, double draw,
+                         double web_length_max_m) {
     if (t.size() < 50) return false;
     const double span = t.back() - t.front(), early_end = t.front() + 0.2 * span, late_start = t.back() - 0.2 * span;
     double e1 = 0, e2 = 0, p1 = 0, p2 = 0, l1 = 0, l2 = 0;
@@ -37,7 +38,7 @@ bool settled_over_window(const std::vector<double>& t, const std::vector<double>
     if (c1 == 0 || c2 == 0) return false;
     e1 /= c1, e2 /= c2, p1 /= c1, p2 /= c2, l1 /= c1, l2 /= c2;
     return std::abs(e2 - e1) < 1e-4 && std::abs(e2 - draw) < 5e-4 && std::abs(p2 - p1) < 0.5 &&
-           std::abs(l2 - l1) < 0.05 * l1;
+           std::abs(l2 - l1) < 0.05 * l1 && l2 < web_length_max_m;
 }
 
 }  // namespace opendraw

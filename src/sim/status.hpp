@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,9 +19,11 @@ std::string classify_run(const std::vector<double>& t_s, const std::vector<doubl
 // Fig 13's drops near phi1 = -33 to -40 deg, which can still recover or run away, at 1.1e-3). Over a 2 s window a drift of phi1 faster than
 // 0.31 deg/s fails it (classify_run over a 3 s run lets up to 0.83 deg/s pass).
 // The web length's fifths must agree within 5 % too: on that plateau the web grows (0.69 to 0.77 m
-// over 1.8 s in one member of the 3 s drop, whose phi1 held within 0.5 deg).
+// over 1.8 s in one member of the 3 s drop, whose phi1 held within 0.5 deg). The last fifth's mean
+// web must also be shorter than web_length_max_m (verdict.steady_web_length_max_m).
 bool settled_over_window(const std::vector<double>& t_s, const std::vector<double>& eps_T,
                          const std::vector<double>& phi1_deg, const std::vector<double>& web_length_m,
-                         double final_draw);
+                         double final_draw,
+                         double web_length_max_m = std::numeric_limits<double>::infinity());
 
 }  // namespace opendraw

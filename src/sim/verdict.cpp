@@ -34,7 +34,7 @@ bool VerdictTracker::on_sample(double t, double eps_T, double phi1_deg, double w
             static_cast<std::size_t>(std::lower_bound(t_.begin(), t_.end(), t - rules_.settle_window_s) - t_.begin());
         const std::vector<double> wt(t_.begin() + i0, t_.end()), we(eps_.begin() + i0, eps_.end()),
             wp(phi_.begin() + i0, phi_.end()), wl(length_.begin() + i0, length_.end());
-        if (settled_over_window(wt, we, wp, wl, draw)) settled_ = steady_at_stop_ = true;
+        if (settled_over_window(wt, we, wp, wl, draw, rules_.steady_web_length_max_m)) settled_ = steady_at_stop_ = true;
     }
     return settled_;
 }
