@@ -117,7 +117,7 @@ Image shifted(const Image& img, int dx) {
 }  // namespace
 
 TEST(GoldenFrames, MatchWithinTheDiffTolerance) {
-    for (const char* name : {"steady_side", "perturbed_side", "perspective"}) {
+    for (const char* name : {"steady_side", "perturbed_side", "perspective", "captioned_side"}) {
         const double m = metric(render_case(name), golden(name));
         std::printf("%s: %.4f%% of pixels differ from tests/golden/%s.png\n", name, m, name);
         EXPECT_LE(m, kGoldenTolerancePercent) << name;
@@ -136,4 +136,14 @@ TEST(GoldenFrames, DeliberatelyWrongFramesFail) {
     EXPECT_GT(no_marker, kGoldenTolerancePercent);
     EXPECT_GT(moved, kGoldenTolerancePercent);
     EXPECT_GT(moved_release, kGoldenTolerancePercent);
+}
+
+// A caption that is missing, or shown at the wrong time, fails its golden.
+TEST(GoldenFrames, AMissingOrMistimedCaptionFails) {
+    const Image good = golden("captioned_side");
+    const double none = metric(render_case("captioned_side", "--set outputs.movie.captions=[]"), good);
+    const double late = metric(render_case("captioned_side", "--set outputs.movie.captions.0.from_s=0.061"), good);
+    std::printf("caption missing %.3f%%, caption not yet shown %.3f%%\n", none, late);
+    EXPECT_GT(none, kGoldenTolerancePercent);
+    EXPECT_GT(late, kGoldenTolerancePercent);
 }

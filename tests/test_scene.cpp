@@ -462,5 +462,30 @@ TEST_F(SceneLoader, SetWithoutEquals) {
     expect_error("{}\n", "--set:machine..draw: ", {"empty key segment"}, {"machine..draw=1"});
 }
 
+// outputs.movie.captions: read in order, each with its window and text; bad entries name their key.
+TEST_F(SceneLoader, MovieCaptionsAreReadAndCheckedPerEntry) {
+    const Scene s = load(
+        "outputs:\n  movie:\n    enabled: false\n    captions:\n"
+        "      - {from_s: 0.5, to_s: 2, text: Node 0 lets go}\n      - {from_s: 0, to_s: 0.1, text: start}\n");
+    ASSERT_EQ(s.outputs.movie.captions.size(), 2u);
+    EXPECT_DOUBLE_EQ(s.outputs.movie.captions[0].from_s, 0.5);
+    EXPECT_DOUBLE_EQ(s.outputs.movie.captions[0].to_s, 2.0);
+    EXPECT_EQ(s.outputs.movie.captions[0].text, "Node 0 lets go");
+    EXPECT_EQ(s.outputs.movie.captions[1].text, "start");
+    const std::string head = "outputs:\n  movie:\n    captions:\n";
+    expect_error(head + "      - {from_s: 2, to_s: 1, text: a}\n", "4:outputs.movie.captions.0.to_s: ",
+                 {"must be later than from_s = 2 s", "valid: > 2 s"});
+    expect_error(head + "      - {from_s: 0, to_s: 1}\n", "4:outputs.movie.captions.0.text: ", {"missing"});
+    expect_error(head + "      - {from_s: -1, to_s: 1, text: a}\n", "4:outputs.movie.captions.0.from_s: ", {">= 0 s"});
+    expect_error(head + "      - {from_s: 0, to_s: 1, text: [a]}\n", "4:outputs.movie.captions.0.text: ", {"must be text"});
+    expect_error(head + "      - {from_s: 0, to_s: 1, text: \"a\\nb\"}\n", "4:outputs.movie.captions.0.text: ",
+                 {"line break", "valid: one line of 1-200 characters"});
+    expect_error(head + "      - {from_s: 0, to_s: 1, text: " + std::string(201, 'x') + "}\n",
+                 "4:outputs.movie.captions.0.text: ", {"is 201 characters"});
+    expect_error(head + "      - {from_s: 0, to_s: 1, txt: a}\n", "4:outputs.movie.captions.0.txt: ",
+                 {"did you mean 'text'"});
+    expect_error(head + "    - 3\n", "4:outputs.movie.captions.0: ", {"must be a map"});
+}
+
 }  // namespace
 }  // namespace opendraw

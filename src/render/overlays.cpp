@@ -156,6 +156,59 @@ void cutaway_note(OverlayCanvas& o) {
                         static_cast<float>(set.height - 0.03 * set.height), kTextRgba, o.small);
 }
 
+// The captions shown at the frame's time, in the scene's order.
+std::vector<const TimedCaption*> active_captions(const OverlayCanvas& o) {
+    std::vector<const TimedCaption*> out;
+    const double t = o.in.web->t_s;
+    for (const TimedCaption& c : o.set.captions)
+        if (t >= c.from_s && t < c.to_s) out.push_back(&c);
+    return out;
+}
+
+// Words into lines no wider than `width` pixels (a word wider than that gets a line of its own).
+std::vector<std::string> wrap(const FontAtlas& font, const std::string& text, float width) {
+    std::vector<std::string> lines;
+    std::string line, word;
+    auto flush_word = [&] {
+        if (word.empty()) return;
+        const std::string candidate = line.empty() ? word : line + " " + word;
+        if (!line.empty() && font.measure(candidate) > width) lines.push_back(line), line = word;
+        else line = candidate;
+        word.clear();
+    };
+    for (const char ch : text) {
+        if (ch == ' ') flush_word();
+        else word += ch;
+    }
+    flush_word();
+    if (!line.empty()) lines.push_back(line);
+    return lines;
+}
+
+// The captions of the moment, centred at the top between the HUD and the colour bar: the web
+// runs down the middle of the side view to the attach point at the bottom, and the release point
+// sits below the top tenth of the frame.
+void captions(OverlayCanvas& o) {
+    const RenderSettings& set = o.set;
+    const double W = set.width, H = set.height, pad = std::round(H * 0.03);
+    const double left = std::round(0.25 * W), right = std::round(0.75 * W), inner = 0.6 * pad;
+    std::vector<std::string> lines;
+    for (const TimedCaption* c : active_captions(o))
+        for (std::string& l : wrap(o.font, c->text, static_cast<float>(right - left - 2 * inner))) lines.push_back(std::move(l));
+    double width = 0;
+    for (const std::string& l : lines) width = std::max(width, static_cast<double>(o.font.measure(l)));
+    const double lh = o.font.line_height();
+    const double box_w = width + 2 * inner, box_h = lh * lines.size() + 2 * inner;
+    const double x0 = std::round(0.5 * (left + right - box_w)), y0 = pad;
+    o.lines.rect(x0, y0, x0 + box_w, y0 + box_h, kPanel);
+    double y = y0 + inner + o.font.ascender();
+    for (const std::string& l : lines) {
+        const double x = std::round(x0 + 0.5 * (box_w - o.font.measure(l)));
+        o.font.layout(l, static_cast<float>(x), static_cast<float>(y), kTextRgba, o.text);
+        y += lh;
+    }
+}
+
 bool always(const OverlayCanvas&) { return true; }
 
 }  // namespace
@@ -172,6 +225,7 @@ const std::vector<Overlay>& overlays() {
         {"cutaway_note", false, true, always, cutaway_note},
         {"inset_plot", true, true,
          [](const OverlayCanvas& o) { return o.set.inset_plot && o.in.eps_T_history != nullptr; }, inset_plot},
+        {"captions", true, true, [](const OverlayCanvas& o) { return !active_captions(o).empty(); }, captions},
     };
     return list;
 }

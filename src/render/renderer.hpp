@@ -24,6 +24,12 @@ struct RenderGeometry {
 };
 
 
+// Text over the frames whose simulated time t has from_s <= t < to_s.
+struct TimedCaption {
+    double from_s = 0.0, to_s = 0.0;
+    std::string text;
+};
+
 struct RenderSettings {
     int width = 1280, height = 720, msaa = 4;
     ViewKind view = ViewKind::side;
@@ -37,6 +43,7 @@ struct RenderSettings {
     bool part_labels = false;  // names of the parts (rolls, release, attach, free web): teaching pictures
     std::optional<ViewBox> zoom_box;  // world box to show instead of the automatic framing
     std::string title;
+    std::vector<TimedCaption> captions;
 };
 
 struct FrameInput {

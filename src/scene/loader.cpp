@@ -216,6 +216,7 @@ private:
     void read_render(const Field& section);
     void read_buckling(const Field& section);
     void read_perturbation(const Field& item);
+    void read_caption(const Field& item);
 
     void check_name() const;
     void resolve_perturbation_values();
@@ -618,7 +619,45 @@ void Loader::read_movie(const Field& section) {
         {"height", store(m.height, 16, 2160), {"frame height in pixels (even)"}},
         {"preset", [&](const Field& f) { m.preset = std::string(choice(f, kPresets)); }, {"the x264 speed preset", "choice", "", "veryfast", "ultrafast | superfast | veryfast | faster | fast | medium | slow"}},
         {"crf", store(m.crf, 0, 51), {"x264 quality: lower is better, 0 lossless"}},
+        {"captions",
+         [&](const Field& f) {
+             if (reference_) return read_caption(Field{YAML::Node(), child_of(f.key, "N"), Where{}});
+             read_list(f, "a sequence of captions", "a sequence of maps {from_s, to_s, text}",
+                       [&](const Field& item) { read_caption(item); });
+         }, {"timed captions over the frames (the keys below, per entry)", "list", "", "[]", "a sequence of maps"}},
     });
+}
+
+void Loader::read_caption(const Field& item) {
+    Caption c;
+    read_map(item, {
+        {"from_s", store(c.from_s, at_least(0, "s")), {"the simulated time the caption appears", "number", "s", "required", ">= 0 s"}},
+        {"to_s", store(c.to_s, above(0, "s")), {"the simulated time it goes (shown while from_s <= t < to_s)", "number", "s", "required", "> from_s"}},
+        {"text",
+         [&](const Field& f) {
+             const std::string valid = "one line of 1-" + std::to_string(kMaxCaptionChars) + " characters";
+             if (!f.node.IsScalar() || f.node.Scalar().empty())
+                 fail(f.where, f.key, "must be text (got " + describe(f.node) + "); valid: " + valid);
+             const std::string& text = f.node.Scalar();
+             if (text.size() > kMaxCaptionChars || text.find_first_of("\n\r") != std::string::npos)
+                 fail(f.where, f.key, "is " + std::to_string(text.size()) + " characters" +
+                                          (text.find_first_of("\n\r") != std::string::npos ? " with a line break" : "") +
+                                          "; valid: " + valid + " (long text wraps by itself)");
+             c.text = text;
+         }, {"what the caption says", "text", "", "required", "1-200 characters, one line"}},
+    });
+    if (reference_) return;
+    const auto has = [&](std::string_view name) { return given_.contains(child_of(item.key, name)); };
+    for (const char* k : {"from_s", "to_s", "text"})
+        if (!has(k)) fail(item.where, child_of(item.key, k), "missing; valid: every caption has from_s, to_s and text");
+    if (scene_.outputs.movie.captions.size() >= kMaxCaptions)
+        fail(item.where, item.key, "more than " + std::to_string(kMaxCaptions) + " captions; valid: at most " +
+                                       std::to_string(kMaxCaptions));
+    if (c.to_s <= c.from_s)
+        fail(where_of(child_of(item.key, "to_s")), child_of(item.key, "to_s"),
+             "must be later than from_s = " + format(c.from_s) + " s (got " + format(c.to_s) + " s); valid: > " +
+                 format(c.from_s) + " s");
+    scene_.outputs.movie.captions.push_back(c);
 }
 
 void Loader::read_render(const Field& section) {

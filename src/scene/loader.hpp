@@ -20,6 +20,8 @@ inline constexpr long kMaxSampleRows = 1'000'000;   // timeseries.csv rows per r
 inline constexpr long kMaxMovieFrames = 100'000;    // 55 min of video at 30 fps
 inline constexpr std::size_t kMaxSnapshots = 1000;  // outputs.snapshots: a PNG each
 inline constexpr std::size_t kMaxProfiles = 10000;  // outputs.profiles_at_s: a CSV each
+inline constexpr std::size_t kMaxCaptions = 1000;   // outputs.movie.captions
+inline constexpr std::size_t kMaxCaptionChars = 200;
 
 // Names that become a folder or a file name (scenes, sweeps, plots): one path component.
 inline constexpr std::size_t kMaxNameLength = 100;

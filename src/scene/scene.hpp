@@ -118,6 +118,12 @@ struct TimeControl {
 enum class MovieFormat { mp4, png, both };
 
 // outputs.movie: frames at fixed simulated-time spacing sim_seconds_per_video_second / fps.
+// Text shown over the frames whose simulated time t has from_s <= t < to_s.
+struct Caption {
+    double from_s = 0.0, to_s = 0.0;
+    std::string text;
+};
+
 struct MovieOutput {
     bool enabled = false;
     MovieFormat format = MovieFormat::mp4;  // movie.mp4, frames/frame_00000.png ..., or both
@@ -127,6 +133,7 @@ struct MovieOutput {
     int width = 1280, height = 720;
     std::string preset = "veryfast";  // x264 preset
     int crf = 20;
+    std::vector<Caption> captions;  // also drawn on snapshots at those times
 };
 
 struct Outputs {
