@@ -237,6 +237,59 @@ TEST_F(DiffCli, BadFlagsExitTwo) {
     expect_refused("a.png b.png --out d.png --threshold 2.5", "--threshold '2.5'");
     expect_refused("a.png b.png --out d.png --frobnicate", "unknown option '--frobnicate'");
     expect_refused("a.png b.png c.png --out d.png", "unexpected argument 'c.png'");
-    expect_refused("a.png --out d.png", "expected two PNG files");
+    expect_refused("a.png --out d.png", "expected two PNG files or two folders");
     expect_refused("a.png b.png --out", "--out requires a value");
+}
+
+// Two folders: frames matched by relative path; a changed, a missing and an extra frame fail and
+// are listed worst first in the report, which replaces only an earlier report.
+TEST_F(DiffCli, FoldersAreComparedFrameByFrameWithAReport) {
+    const Image a = gradient(200, 100);
+    Image changed = a;
+    paint(changed, 50, 30, 70, 50, kBlock);   // 2 % of the pixels
+    Image slightly = a;
+    paint(slightly, 10, 10, 14, 15, kBlock);  // 0.1 %: within the default tolerance
+    for (const char* d : {"A/frames", "B/frames"}) fs::create_directories(dir / d);
+    write_png(dir / "A/frames/f0.png", a), write_png(dir / "B/frames/f0.png", a);
+    write_png(dir / "A/frames/f1.png", a), write_png(dir / "B/frames/f1.png", changed);
+    write_png(dir / "A/frames/f2.png", a), write_png(dir / "B/frames/f2.png", slightly);
+    write_png(dir / "A/gone.png", a), write_png(dir / "B/new.png", a);
+    write_png(dir / "A/big.png", a), write_png(dir / "B/big.png", gradient(200, 101));
+
+    auto r = diff("A B --out report --worst 2");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("frames/f1.png: differs, 2.0000% of pixels\n"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("gone.png: missing in B\n"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("new.png: only in B\n"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("big.png: size differs (200x100 against 200x101)\n"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("diff: 4 of 6 frames fail"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("f0.png"), std::string::npos) << r.output;  // passes are not listed
+    const std::string html = opendraw::testing::read_text(dir / "report/index.html");
+    // The worst compared frame first, shown as A, B and diff; the 0.1 % one second.
+    const auto first = html.find("<h3 class=\"fail\">frames/f1.png: 2.0000 %");
+    ASSERT_NE(first, std::string::npos) << html;
+    EXPECT_LT(first, html.find("<h3>frames/f2.png: 0.1000 % (pass)"));
+    EXPECT_EQ(html.find("<h3>frames/f0.png"), std::string::npos);  // --worst 2
+    for (const char* f : {"report/a/001.png", "report/b/001.png", "report/diff/001.png", "report/diff/002.png"})
+        EXPECT_TRUE(fs::exists(dir / f)) << f;
+    EXPECT_FALSE(fs::exists(dir / "report/diff/003.png"));
+    EXPECT_EQ(read_png(dir / "report/b/001.png").rgb, changed.rgb);
+    EXPECT_NE(html.find("<td>gone.png</td><td>missing in B</td>"), std::string::npos) << html;
+    EXPECT_NE(html.find("<td>frames/f0.png</td><td>pass</td><td>0</td><td>20000</td>"), std::string::npos) << html;
+
+    // Identical folders pass; the earlier report is replaced.
+    r = diff("A A --out report");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("diff: 0 of 5 frames fail"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "report.partial"));
+    EXPECT_NE(opendraw::testing::read_text(dir / "report/index.html").find("0 of 5 frames fail"), std::string::npos);
+
+    // A folder that is not a report is never replaced; a folder against a file is refused.
+    fs::create_directories(dir / "mine");
+    opendraw::testing::write_text(dir / "mine/notes.txt", "keep\n");
+    expect_refused("A B --out mine", "mine exists and is not an opendraw diff report");
+    EXPECT_EQ(opendraw::testing::read_text(dir / "mine/notes.txt"), "keep\n");
+    expect_refused("A a.png", "A is a folder and a.png a file");
+    expect_refused("a.png b.png --worst 3", "--worst applies to two folders only");
+    expect_refused("A B --worst -1", "--worst '-1'");
 }

@@ -11,6 +11,7 @@ const char* const kUsage =
     "       opendraw sweep SWEEP.sweep.yaml [--out DIR] [--set KEY=VALUE ...] [--jobs J] [--shard I/N | --merge | --plots-only]\n"
     "                                       [--render] [--progress=MODE] [--quiet]\n"
     "       opendraw diff A.png B.png [--tolerance PERCENT] [--threshold LEVELS] [--out DIFF.png]\n"
+    "       opendraw diff DIR_A DIR_B [--tolerance PERCENT] [--threshold LEVELS] [--out REPORT_DIR] [--worst K]\n"
     "       opendraw keys [--markdown]\n"
 "       opendraw --help\n";
 
