@@ -117,7 +117,7 @@ Image shifted(const Image& img, int dx) {
 }  // namespace
 
 TEST(GoldenFrames, MatchWithinTheDiffTolerance) {
-    for (const char* name : {"steady_side", "perturbed_side", "perspective", "captioned_side"}) {
+    for (const char* name : {"steady_side", "perturbed_side", "perspective", "captioned_side", "zoom_inset_side"}) {
         const double m = metric(render_case(name), golden(name));
         std::printf("%s: %.4f%% of pixels differ from tests/golden/%s.png\n", name, m, name);
         EXPECT_LE(m, kGoldenTolerancePercent) << name;
@@ -146,4 +146,14 @@ TEST(GoldenFrames, AMissingOrMistimedCaptionFails) {
     std::printf("caption missing %.3f%%, caption not yet shown %.3f%%\n", none, late);
     EXPECT_GT(none, kGoldenTolerancePercent);
     EXPECT_GT(late, kGoldenTolerancePercent);
+}
+
+// The zoom inset on the release point: missing, or showing another width, fails its golden.
+TEST(GoldenFrames, AMissingOrWrongZoomInsetFails) {
+    const Image good = golden("zoom_inset_side");
+    const double none = metric(render_case("zoom_inset_side", "--set render.zoom_inset_m=0"), good);
+    const double wider = metric(render_case("zoom_inset_side", "--set render.zoom_inset_m=0.06"), good);
+    std::printf("zoom inset missing %.3f%%, twice as wide %.3f%%\n", none, wider);
+    EXPECT_GT(none, kGoldenTolerancePercent);
+    EXPECT_GT(wider, kGoldenTolerancePercent);
 }

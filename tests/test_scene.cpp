@@ -487,5 +487,12 @@ TEST_F(SceneLoader, MovieCaptionsAreReadAndCheckedPerEntry) {
     expect_error(head + "    - 3\n", "4:outputs.movie.captions.0: ", {"must be a map"});
 }
 
+TEST_F(SceneLoader, ZoomInsetIsForTheSideViewOnly) {
+    EXPECT_DOUBLE_EQ(load("render: {zoom_inset_m: 0.03}\n").render.zoom_inset_m, 0.03);
+    expect_error("render: {zoom_inset_m: -0.01}\n", "1:render.zoom_inset_m: ", {">= 0 m"});
+    expect_error("render:\n  view: 3d\n  zoom_inset_m: 0.03\n", "3:render.zoom_inset_m: ",
+                 {"applies to render.view: side only", "valid: 0, or render.view: side"});
+}
+
 }  // namespace
 }  // namespace opendraw

@@ -15,8 +15,10 @@ void colour_bar(OverlayCanvas& o) {
     std::vector<GlyphQuadVertex>& text = o.small;
     const RenderSettings& set = o.set;
     const double W = set.width, H = set.height;
-    const double bw = std::round(H * 0.025), x0 = W - std::round(W * 0.05) - bw, y0 = std::round(H * 0.22),
-                 y1 = std::round(H * 0.72);
+    // Below the zoom inset when there is one.
+    const double shift = set.zoom_inset_m > 0 && set.view == ViewKind::side ? std::round(H * 0.25) : 0.0;
+    const double bw = std::round(H * 0.025), x0 = W - std::round(W * 0.05) - bw, y0 = std::round(H * 0.22) + shift,
+                 y1 = std::round(H * 0.72) + shift;
     b.rect(x0 - 3, y0 - 3, x0 + bw + 3, y1 + 3, kPanel);
     const int steps = 128;
     for (int i = 0; i < steps; ++i) {
@@ -191,7 +193,10 @@ std::vector<std::string> wrap(const FontAtlas& font, const std::string& text, fl
 void captions(OverlayCanvas& o) {
     const RenderSettings& set = o.set;
     const double W = set.width, H = set.height, pad = std::round(H * 0.03);
-    const double left = std::round(0.25 * W), right = std::round(0.75 * W), inner = 0.6 * pad;
+    const double left = std::round(0.25 * W), inner = 0.6 * pad;
+    const double right = set.zoom_inset_m > 0 && set.view == ViewKind::side
+                             ? std::min(std::round(0.75 * W), zoom_inset_rect(set).x0 - pad)
+                             : std::round(0.75 * W);
     std::vector<std::string> lines;
     for (const TimedCaption* c : active_captions(o))
         for (std::string& l : wrap(o.font, c->text, static_cast<float>(right - left - 2 * inner))) lines.push_back(std::move(l));
@@ -207,6 +212,21 @@ void captions(OverlayCanvas& o) {
         o.font.layout(l, static_cast<float>(x), static_cast<float>(y), kTextRgba, o.text);
         y += lh;
     }
+}
+
+// Side view: the zoom inset's frame and what it shows, with its magnification.
+void zoom_inset_frame(OverlayCanvas& o) {
+    const PixelRect r = zoom_inset_rect(o.set);
+    const double w = 2.0;
+    o.lines.rect(r.x0 - w, r.y0 - w, r.x1 + w, r.y0, kAnnotation);
+    o.lines.rect(r.x0 - w, r.y1, r.x1 + w, r.y1 + w, kAnnotation);
+    o.lines.rect(r.x0 - w, r.y0, r.x0, r.y1, kAnnotation);
+    o.lines.rect(r.x1, r.y0, r.x1 + w, r.y1, kAnnotation);
+    const double zoom = o.metres_per_px / (o.set.zoom_inset_m / (r.x1 - r.x0));
+    const std::string label = "release point " + fixed(zoom, zoom < 10 ? 1 : 0) + "x, " +
+                              fixed(1000 * o.set.zoom_inset_m, 0) + " mm";
+    o.lines.rect(r.x0, r.y1 - o.font_small.line_height() - 6, r.x0 + o.font_small.measure(label) + 10, r.y1, kPanel);
+    o.font_small.layout(label, static_cast<float>(r.x0 + 5), static_cast<float>(r.y1 - 6), kTextRgba, o.small);
 }
 
 bool always(const OverlayCanvas&) { return true; }
@@ -225,6 +245,7 @@ const std::vector<Overlay>& overlays() {
         {"cutaway_note", false, true, always, cutaway_note},
         {"inset_plot", true, true,
          [](const OverlayCanvas& o) { return o.set.inset_plot && o.in.eps_T_history != nullptr; }, inset_plot},
+        {"zoom_inset_frame", true, false, [](const OverlayCanvas& o) { return o.set.zoom_inset_m > 0; }, zoom_inset_frame},
         {"captions", true, true, [](const OverlayCanvas& o) { return !active_captions(o).empty(); }, captions},
     };
     return list;

@@ -3,6 +3,7 @@
 // both views walk it in its order.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <string_view>
 #include <utility>
@@ -43,6 +44,19 @@ const std::vector<Overlay>& overlays();
 
 // Draws every overlay of `view` that shows, in the list's order.
 void draw_overlays(ViewKind view, OverlayCanvas& canvas);
+
+// A rectangle of the frame in pixels (x right, y down), [x0, x1) x [y0, y1).
+struct PixelRect {
+    int x0, y0, x1, y1;
+};
+
+// Where the zoom inset (picture in picture) goes: the top-right corner, 0.36 of the frame's height
+// at 4:3; the colour bar moves below it.
+inline PixelRect zoom_inset_rect(const RenderSettings& set) {
+    const int pad = static_cast<int>(std::lround(set.height * 0.03));
+    const int h = static_cast<int>(std::lround(set.height * 0.36)), w = h * 4 / 3;
+    return {set.width - pad - w, pad, set.width - pad, pad + h};
+}
 
 // The radius of the phi1 arc about roll 1 in the side view, shared by the arc and its label.
 inline double phi1_arc_radius(const RenderGeometry& geo, double metres_per_px) { return geo.r1 + 34 * metres_per_px; }

@@ -184,7 +184,7 @@ struct Renderer::Impl {
 
     // One roll: dark interior (unless the frame has it already), a shaded rim band and surface
     // marks turning with the roll.
-    void roll(Batch2D& b, double cx, double cy, double r, double angle, const ViewBox& box, bool paint_inside) {
+    void roll(Batch2D& b, double cx, double cy, double r, double angle, const ViewBox& box, double px, bool paint_inside) {
         const double band = kRimBand * r;
         const double ri = r - band;
         // The interior needs no fine edge: the rim band is drawn over it. A 64-gon around the
@@ -194,8 +194,7 @@ struct Renderer::Impl {
         // The rim band's chords stay within a sixteenth of a pixel of the circle (a quarter of the
         // MSAA samples' spacing), so the polygon draws as the circle would; only the part near the
         // view is generated.
-        const double px_m = box.width() / set.width;
-        const int segments = std::clamp(static_cast<int>(std::ceil(kPi / std::acos(1.0 - px_m / 16.0 / r))), 64, 8192);
+        const int segments = std::clamp(static_cast<int>(std::ceil(kPi / std::acos(1.0 - px / 16.0 / r))), 64, 8192);
         for (int i = 0; i < segments; ++i) {
             const double a0 = 2 * kPi * i / segments, a1 = 2 * kPi * (i + 1) / segments;
             const double mx = cx + r * std::cos(0.5 * (a0 + a1)), my = cy + r * std::sin(0.5 * (a0 + a1));
@@ -209,7 +208,6 @@ struct Renderer::Impl {
             b.vertex(cx + r * c1, cy + r * s1, kRollRimOut);
             b.vertex(cx + ri * c1, cy + ri * s1, kRollRimIn);
         }
-        const double px = box.width() / set.width;
         for (int k = 0; k < 120; ++k) {  // a mark every 3 degrees, a long one every 30
             const double a = angle + 2 * kPi * k / 120;
             const double len = (k % 10 == 0 ? 0.045 : 0.022) * r;
@@ -256,24 +254,20 @@ struct Renderer::Impl {
         return OverlayCanvas{geo, set, cmap, font, font_small, font_title, in, {}, 0, 0, {}, {}, {}, {}};
     }
 
-    void side_view(const FrameInput& in) {
-        const Snapshot& s = *in.web;
-        const ViewBox box = view_box(s);
-        const double px = box.width() / set.width;
+    // The side view's world (rolls, web, markers) over `box`, at px metres per pixel of the
+    // current viewport; `cut`: the frame is cleared to the rolls' inside colour and the background
+    // is painted around them. The web is drawn `thickness_scale` times its exaggerated thickness
+    // (a zoom keeps the main view's width in pixels).
+    void side_world(const Snapshot& s, const ViewBox& box, double px, bool cut, double thickness_scale = 1.0) {
         const glm::mat4 world = glm::ortho(box.x0, box.x1, box.y0, box.y1);
         Batch2D w;
-        // Painter's order, no depth test; cleared to the rolls' inside colour when the background
-        // is painted around them.
-        const bool cut = cut_hidden_by_rims(px);
-        gl.begin_frame(cut ? kRollInner.r : kBackground.r, cut ? kRollInner.g : kBackground.g,
-                       cut ? kRollInner.b : kBackground.b, false);
         // The background and the world batch are opaque: drawn without blending, which would
         // cost a read of the target per sample and give the same bytes.
         glDisable(GL_BLEND);
         if (cut) background_outside_rolls(box, world);
-        roll(w, 0.0, 0.0, geo.r1, s.roll1_angle_rad, box, !cut);
-        roll(w, geo.L, 0.0, geo.r2, s.roll2_angle_rad, box, !cut);
-        const double half = std::max(0.5 * geo.thickness_m * set.thickness_exaggeration, 1.5 * px);
+        roll(w, 0.0, 0.0, geo.r1, s.roll1_angle_rad, box, px, !cut);
+        roll(w, geo.L, 0.0, geo.r2, s.roll2_angle_rad, box, px, !cut);
+        const double half = std::max(0.5 * geo.thickness_m * set.thickness_exaggeration * thickness_scale, 1.5 * px);
         web(w, s, half);
         if (set.node_dots)
             for (int i = 0; i < s.nodes; ++i) w.disc(s.x_m[i], s.y_m[i], std::max(1.3 * half, 2.5 * px), kAnnotation, 16);
@@ -296,6 +290,35 @@ struct Renderer::Impl {
         w.ring(ax, ay, 8 * px, 2.5 * px, kAttach);
         draw2d(w, world);
         glEnable(GL_BLEND);
+    }
+
+    void side_view(const FrameInput& in) {
+        const Snapshot& s = *in.web;
+        const ViewBox box = view_box(s);
+        const double px = box.width() / set.width;
+        // Painter's order, no depth test; cleared to the rolls' inside colour when the background
+        // is painted around them.
+        const bool cut = cut_hidden_by_rims(px);
+        gl.begin_frame(cut ? kRollInner.r : kBackground.r, cut ? kRollInner.g : kBackground.g,
+                       cut ? kRollInner.b : kBackground.b, false);
+        side_world(s, box, px, cut);
+        if (set.zoom_inset_m > 0) {
+            // Picture in picture: the same world around the release point, in a viewport of its own.
+            const PixelRect r = zoom_inset_rect(set);
+            const int gl_y = set.height - r.y1;  // GL counts rows from the bottom
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(r.x0, gl_y, r.x1 - r.x0, r.y1 - r.y0);
+            glViewport(r.x0, gl_y, r.x1 - r.x0, r.y1 - r.y0);
+            glClearColor(kBackground.r, kBackground.g, kBackground.b, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            const double phi1 = s.phi1_deg * kPi / 180.0;
+            const double cx = geo.r1 * std::cos(phi1), cy = geo.r1 * std::sin(phi1);
+            const double half_w = 0.5 * set.zoom_inset_m, half_h = half_w * (r.y1 - r.y0) / (r.x1 - r.x0);
+            const double px_inset = set.zoom_inset_m / (r.x1 - r.x0);
+            side_world(s, ViewBox{cx - half_w, cy - half_h, cx + half_w, cy + half_h}, px_inset, false, px_inset / px);
+            glViewport(0, 0, set.width, set.height);
+            glDisable(GL_SCISSOR_TEST);
+        }
 
         OverlayCanvas c = canvas(in);
         c.metres_per_px = px;

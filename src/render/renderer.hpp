@@ -42,6 +42,7 @@ struct RenderSettings {
     bool show_release_marker = true;
     bool part_labels = false;  // names of the parts (rolls, release, attach, free web): teaching pictures
     std::optional<ViewBox> zoom_box;  // world box to show instead of the automatic framing
+    double zoom_inset_m = 0;          // side view: a picture in picture this wide (m) around the release point; 0: none
     std::string title;
     std::vector<TimedCaption> captions;
 };

@@ -687,6 +687,7 @@ void Loader::read_render(const Field& section) {
              r.has_zoom_box = true;
              std::copy(v.begin(), v.end(), r.zoom_box_m);
          }, {"show this box instead of the automatic framing", "list", "m", "automatic", "[x0, y0, x1, y1] with x0 < x1, y0 < y1"}},
+        {"zoom_inset_m", store(r.zoom_inset_m, at_least(0, "m")), {"side view: a picture in picture this wide around the release point (0: none)"}},
     });
 }
 
@@ -918,6 +919,10 @@ void Loader::check_relations() {
         fail(where_of("ensemble.member"), "ensemble.member",
              "is member " + std::to_string(ens.member) + " of an ensemble of " + std::to_string(ens.members) +
                  "; valid: integers in [0, " + std::to_string(ens.members - 1) + "]");
+
+    if (scene_.render.zoom_inset_m > 0 && scene_.render.view != ViewKind::side)
+        fail(where_of("render.zoom_inset_m"), "render.zoom_inset_m",
+             "applies to render.view: side only, and this scene's view is 3d; valid: 0, or render.view: side");
 
     const AirGust& gust = scene_.forces.air_gust;
     if (gust.shape != RampShape::step && gust.ramp_s <= 0.0)

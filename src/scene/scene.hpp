@@ -160,6 +160,7 @@ struct RenderOptions {
     bool has_zoom_box = false;
     double zoom_box_m[4] = {0, 0, 0, 0};  // x0, y0, x1, y1
     int msaa_samples = 4;
+    double zoom_inset_m = 0.0;  // side view: picture-in-picture width around the release point; 0: none
 };
 
 // Formation noise of the entering web (P20): each chosen quantity q(s) = q0 (1 + cv z(s)), z an
