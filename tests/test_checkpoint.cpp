@@ -131,14 +131,15 @@ TEST(Checkpoint, ResumedRunsWriteTheUninterruptedFilesUnderEveryIntegrator) {
 }
 
 // The movie (MP4 and PNG frames), the snapshots and the inset's history: stopped before the
-// movie starts, inside a segment and twice more.
-TEST(Checkpoint, ResumedMovieIsTheSameMovie) {
+// movie starts, inside a segment and twice more; and a composite movie, whose plot panels show
+// the history of every sample (outputs.movie.layout).
+void expect_resumed_movie_is_the_same(const std::string& layout) {
     const fs::path dir = scratch_dir("ck_movie");
     write_text(dir / "s.yaml",
                "name: ckm\nnumerics: {nodes: 20}\ntime: {end_s: 0.012, sample_interval_s: 1.0e-4}\n"
                "outputs:\n  snapshots: [0.006]\n  snapshot_width: 320\n  snapshot_height: 180\n"
                "  movie: {fps: 10, sim_seconds_per_video_second: 0.002, start_s: 0.002, width: 320, height: 180,"
-               " format: both}\n");
+               " format: both" + layout + "}\n");
     const Scene scene = load_scene((dir / "s.yaml").string());
     ASSERT_EQ(run_in_parts(scene, dir / "whole", {}, true), std::vector<int>{0});
     const auto v = opendraw::testing::probe_video((dir / "whole" / "movie.mp4").string());
@@ -156,6 +157,12 @@ TEST(Checkpoint, ResumedMovieIsTheSameMovie) {
         expect_same_outputs(dir / "whole", parts, label);
     }
     fs::remove_all(dir);
+}
+
+TEST(Checkpoint, ResumedMovieIsTheSameMovie) { expect_resumed_movie_is_the_same(""); }
+
+TEST(Checkpoint, ResumedCompositeMovieIsTheSameMovie) {
+    expect_resumed_movie_is_the_same(", layout: {panels: [eps_T, phi1_deg], panel_width_px: 160}");
 }
 
 // A checkpoint written by the clock (outputs.checkpoint_every_s) leaves the run as it was: the

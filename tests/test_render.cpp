@@ -98,6 +98,17 @@ Image render_case(const std::string& name, const std::string& extra = "") {
     return img;
 }
 
+// A movie golden case: its frame 7 (tests/golden/regenerate.sh).
+Image render_movie_case(const std::string& name, const std::string& extra = "") {
+    const fs::path out = scratch_dir("golden_" + name);
+    const CommandResult r =
+        run_opendraw(OPENDRAW_SOURCE_DIR, "run tests/golden/" + name + ".yaml --quiet --out " + out.string() + " " + extra);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const Image img = read_png(out / "frames/frame_00007.png");
+    fs::remove_all(out);
+    return img;
+}
+
 Image golden(const std::string& name) { return read_png(fs::path(OPENDRAW_SOURCE_DIR) / "tests/golden" / (name + ".png")); }
 
 double metric(const Image& a, const Image& b) { return compare_images(a, b).metric; }
@@ -156,4 +167,23 @@ TEST(GoldenFrames, AMissingOrWrongZoomInsetFails) {
     std::printf("zoom inset missing %.3f%%, twice as wide %.3f%%\n", none, wider);
     EXPECT_GT(none, kGoldenTolerancePercent);
     EXPECT_GT(wider, kGoldenTolerancePercent);
+}
+
+// The composite frame: the view beside plot panels with a cursor and the perturbation's window.
+// Its golden fails when a panel shows another quantity, when the cursor and curves stand at
+// another instant, or when the panels are missing (the view alone, at the frame's full width).
+TEST(GoldenFrames, CompositeFrameMatchesAndWrongPanelsFail) {
+    const Image good = golden("composite");
+    const double m = metric(render_movie_case("composite"), good);
+    std::printf("composite: %.4f%% of pixels differ from tests/golden/composite.png\n", m);
+    EXPECT_LE(m, kGoldenTolerancePercent);
+    const double other_panel =
+        metric(render_movie_case("composite", "--set outputs.movie.layout.panels.1=web_length_m"), good);
+    const double other_time =
+        metric(render_movie_case("composite", "--set outputs.movie.sim_seconds_per_video_second=0.05"), good);
+    const double no_panels = metric(render_movie_case("composite", "--set outputs.movie.layout.panels=[]"), good);
+    std::printf("other panel %.3f%%, another instant %.3f%%, no panels %.3f%%\n", other_panel, other_time, no_panels);
+    EXPECT_GT(other_panel, kGoldenTolerancePercent);
+    EXPECT_GT(other_time, kGoldenTolerancePercent);
+    EXPECT_GT(no_panels, kGoldenTolerancePercent);
 }

@@ -494,5 +494,21 @@ TEST_F(SceneLoader, ZoomInsetIsForTheSideViewOnly) {
                  {"applies to render.view: side only", "valid: 0, or render.view: side"});
 }
 
+TEST_F(SceneLoader, MovieLayoutNamesTimeseriesColumnsAndLeavesTheViewRoom) {
+    const Scene s = load("outputs:\n  movie:\n    layout: {panels: [eps_T, web_length_m], panel_width_px: 400}\n");
+    ASSERT_EQ(s.outputs.movie.layout.panels.size(), 2u);
+    EXPECT_EQ(s.outputs.movie.layout.panels[1], PanelQuantity::web_length_m);
+    EXPECT_EQ(s.outputs.movie.layout.panel_width_px, 400);
+    expect_error("outputs:\n  movie:\n    layout: {panels: [eps_T, strain]}\n", "3:outputs.movie.layout.panels.1: ",
+                 {"valid: eps_T | eps_max | phi1_deg | takeoff_deg | web_length_m | nodes"});
+    expect_error("outputs:\n  movie:\n    layout: {panels: [eps_T, eps_T, eps_T, eps_T, eps_T]}\n",
+                 "3:outputs.movie.layout.panels: ", {"5 panels; valid: at most 4"});
+    expect_error("outputs:\n  movie:\n    width: 640\n    layout: {panels: [eps_T], panel_width_px: 500}\n",
+                 "4:outputs.movie.layout.panel_width_px: ",
+                 {"leaves the view 140 of the movie's 640 pixels", "valid: at most 480"});
+    expect_error("outputs:\n  movie:\n    layout: {panel: [eps_T]}\n", "3:outputs.movie.layout.panel: ",
+                 {"did you mean 'panels'"});
+}
+
 }  // namespace
 }  // namespace opendraw

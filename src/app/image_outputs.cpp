@@ -12,6 +12,7 @@
 #include "encode/mp4.hpp"
 #include "encode/png.hpp"
 #include "observe/atomic_file.hpp"
+#include "app/movie_panels.hpp"
 #include "render/renderer.hpp"
 
 namespace opendraw {
@@ -54,6 +55,7 @@ struct Item {
     ItemKind kind;
     Snapshot snap;
     double t = 0, eps_T = 0;
+    SampleRow row{};  // a sample's values for the movie's plot panels
 };
 
 constexpr std::size_t kMaxQueuedPictures = 12;  // bounds memory; the simulation waits beyond it
@@ -98,6 +100,7 @@ struct ImageOutputs::Impl {
     // The worker's own (read by save() only at a barrier, when it is idle).
     std::optional<Mp4Position> mp4_resume;  // where a resumed movie goes on
     std::vector<std::pair<double, double>> history;
+    std::vector<SampleRow> rows;  // beside history, for the plot panels (outputs.movie.layout)
     std::vector<PendingFrame> pending;  // the frames of the open segment
     long movie_frames = 0;              // handed to the encoder, the resumed movie's included
     std::thread worker;
@@ -121,6 +124,8 @@ struct ImageOutputs::Impl {
           want_png(s.outputs.movie.enabled && s.outputs.movie.format != MovieFormat::mp4),
           mp4_partial(d / "movie.mp4.partial"), frames_partial(d / "frames.partial") {}
 
+    bool with_panels() const { return !scene.outputs.movie.layout.panels.empty(); }
+
     Mp4Settings mp4_settings() const {
         const MovieOutput& m = scene.outputs.movie;
         return Mp4Settings{m.width, m.height, m.fps, m.preset, m.crf, 1, kSegmentSeconds * m.fps};
@@ -130,7 +135,8 @@ struct ImageOutputs::Impl {
     // segment, whose PNG (if any) is on disk already.
     void movie_frame(std::optional<Renderer>& renderer, const Snapshot& snap, std::size_t history_size, bool again) {
         const MovieOutput& m = scene.outputs.movie;
-        if (!renderer) renderer.emplace(geometry_of(scene), render_settings_for(scene, m.width, m.height));
+        const int panel_w = m.layout.panels.empty() ? 0 : m.layout.panel_width_px;
+        if (!renderer) renderer.emplace(geometry_of(scene), render_settings_for(scene, m.width - panel_w, m.height));
         std::vector<std::pair<double, double>> seen;
         const std::vector<std::pair<double, double>>* shown = &history;
         if (history_size < history.size()) {
@@ -139,6 +145,7 @@ struct ImageOutputs::Impl {
         }
         const FrameInput in{&snap, shown};
         Image img = renderer->render(in);
+        if (panel_w > 0) img = side_by_side(img, movie_panels(scene, rows, history_size, snap.t_s, panel_w, m.height));
         if (want_png && !again) {
             if (frames == 0) {
                 fs::remove_all(frames_partial);
@@ -226,11 +233,16 @@ struct ImageOutputs::Impl {
                     continue;
                 }
                 if (item.kind == ItemKind::sample) {
-                    if (history.empty() || item.t > history.back().first) history.emplace_back(item.t, item.eps_T);
+                    if (history.empty() || item.t > history.back().first) {
+                        history.emplace_back(item.t, item.eps_T);
+                        if (with_panels()) rows.push_back(item.row);
+                    }
                     continue;
                 }
-                if (history.empty() || item.snap.t_s > history.back().first)
+                if (history.empty() || item.snap.t_s > history.back().first) {
                     history.emplace_back(item.snap.t_s, item.snap.eps_T);
+                    if (with_panels()) rows.push_back(SampleRow::of(item.snap));
+                }
                 if (item.kind == ItemKind::snapshot) {
                     const FrameInput in{&item.snap, &history};
                     if (!snapshot_renderer)
@@ -290,7 +302,8 @@ void ImageOutputs::restore(ArchiveReader& checkpoint) {
     Impl& m = *impl_;
     bool has_mp4 = false;
     Mp4Position at;
-    checkpoint(m.frames), checkpoint(m.history), checkpoint(has_mp4), checkpoint(at), checkpoint(m.pending);
+    checkpoint(m.frames), checkpoint(m.history), checkpoint(m.rows), checkpoint(has_mp4), checkpoint(at),
+        checkpoint(m.pending);
     if (has_mp4) {
         m.mp4_resume = at;
         const fs::path packets = m.mp4_partial.string() + ".packets";
@@ -310,7 +323,7 @@ void ImageOutputs::save(ArchiveWriter& ar) const {
     // A movie not started yet (no frame so far) starts fresh on resume, as it would have.
     const bool has_mp4 = m.mp4.has_value() || m.mp4_resume.has_value();
     const Mp4Position at = m.mp4 ? m.mp4->segment_start() : m.mp4_resume.value_or(Mp4Position{});
-    ar(m.frames), ar(m.history), ar(has_mp4), ar(at), ar(m.pending);
+    ar(m.frames), ar(m.history), ar(m.rows), ar(has_mp4), ar(at), ar(m.pending);
 }
 
 ImageOutputs::~ImageOutputs() {
@@ -321,7 +334,9 @@ ImageOutputs::~ImageOutputs() {
     }
 }
 
-void ImageOutputs::on_sample(const Snapshot& s) { impl_->push(Item{ItemKind::sample, {}, s.t_s, s.eps_T}); }
+void ImageOutputs::on_sample(const Snapshot& s) {
+    impl_->push(Item{ItemKind::sample, {}, s.t_s, s.eps_T, SampleRow::of(s)});
+}
 void ImageOutputs::on_frame(const Snapshot& s) { impl_->push(Item{ItemKind::frame, s, 0, 0}); }
 void ImageOutputs::on_snapshot_time(const Snapshot& s) { impl_->push(Item{ItemKind::snapshot, s, 0, 0}); }
 

@@ -89,6 +89,25 @@ void place_label(cairo_t* cr, const std::string& label, const std::vector<Placem
 
 }  // namespace
 
+void draw_bands(cairo_t* cr, const Panel& panel, const PlotLayout& l) {
+    if (panel.vbands.empty()) return;
+    const Frame& f = l.frame;
+    cairo_save(cr);
+    clip_to(cr, f);
+    for (const VBand& b : panel.vbands) {
+        const double lo = std::max(b.x0, l.x.lo), hi = std::min(b.x1, l.x.hi);
+        if (!(hi > lo)) continue;
+        const double x0 = l.x.to_pt(lo), x1 = l.x.to_pt(hi);
+        cairo_set_source_rgb(cr, 0.93, 0.93, 0.96);
+        cairo_rectangle(cr, std::min(x0, x1), f.top, std::abs(x1 - x0), f.height);
+        cairo_fill(cr);
+        set_colour(cr, kReferenceText);
+        draw_text(cr, b.label, kNoteFont, std::min(x0, x1) + kReferenceGap, f.top + kReferenceInset, HAlign::left,
+                  VAlign::top);
+    }
+    cairo_restore(cr);
+}
+
 void draw_grid(cairo_t* cr, const PlotLayout& l) {
     cairo_save(cr);
     clip_to(cr, l.frame);

@@ -25,6 +25,8 @@ std::vector<Rgb> series_colours(const Panel& panel);
 
 // axes.cpp: grid and reference lines go under the data; the frame, ticks and labels over it.
 void draw_grid(cairo_t* cr, const PlotLayout& l);
+// Shaded x spans (VBand), under the grid, each labelled at its top left.
+void draw_bands(cairo_t* cr, const Panel& panel, const PlotLayout& l);
 // Each label goes to the first of its places that keeps clear of the legend box.
 void draw_reference_lines(cairo_t* cr, const Panel& panel, const PlotLayout& l, const std::optional<Frame>& legend);
 void draw_frame_and_ticks(cairo_t* cr, const PlotLayout& l, bool ticks_on_all_sides);

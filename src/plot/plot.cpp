@@ -32,6 +32,7 @@ void render(cairo_t* cr, const Figure& fig, const FigureLayout& l) {
             const PlotLayout& pl = l.panels[i];
             const std::vector<Rgb> colours = series_colours(p);
             const std::optional<Frame> legend = legend_box(cr, p, pl.frame);
+            draw_bands(cr, p, pl);
             draw_grid(cr, pl);
             draw_reference_lines(cr, p, pl, legend);
             for (std::size_t s = 0; s < p.series.size(); ++s) draw_series(cr, p.series[s], colours[s], pl);
@@ -121,6 +122,35 @@ void write_figure(const Figure& fig, const std::filesystem::path& stem, double p
     const std::string png_bytes = render_png(fig, l, png_scale, png);
     write_file_atomically(svg, svg_bytes);
     write_file_atomically(png, png_bytes);
+}
+
+Image render_figure_image(const Figure& fig, double scale) {
+    const FigureLayout l = layout(fig);
+    const long w = std::lround(l.width * scale), h = std::lround(l.height * scale);
+    if (!(scale > 0) || w < 1 || h < 1 || w > kMaxPixels || h > kMaxPixels)
+        throw std::invalid_argument("plot: image size " + std::to_string(w) + "x" + std::to_string(h) + " out of range");
+    Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(w), static_cast<int>(h)));
+    {
+        Context cr = make_context(surface.get());
+        cairo_scale(cr.get(), scale, scale);
+        render(cr.get(), fig, l);
+        check(cairo_status(cr.get()), "(movie panels)");
+    }
+    cairo_surface_flush(surface.get());
+    Image img(static_cast<int>(w), static_cast<int>(h));
+    const unsigned char* data = cairo_image_surface_get_data(surface.get());
+    const int stride = cairo_image_surface_get_stride(surface.get());
+    for (int y = 0; y < img.height; ++y) {
+        // RGB24: one native-endian 32-bit word per pixel, 0x00RRGGBB.
+        const std::uint32_t* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(y) * stride);
+        std::uint8_t* out = img.pixel(0, y);
+        for (int x = 0; x < img.width; ++x) {
+            out[3 * x] = static_cast<std::uint8_t>(row[x] >> 16);
+            out[3 * x + 1] = static_cast<std::uint8_t>(row[x] >> 8);
+            out[3 * x + 2] = static_cast<std::uint8_t>(row[x]);
+        }
+    }
+    return img;
 }
 
 double figure_height_pt(const Figure& fig) { return layout(fig).height; }

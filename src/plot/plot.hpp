@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "encode/image.hpp"
+
 namespace opendraw::plot {
 
 // Every aggregate member has a default initializer, so designated initializers may leave any out
@@ -52,6 +54,11 @@ struct VLine {  // dashed grey reference line with a small label at its top
     std::string label{};
 };
 
+struct VBand {  // a shaded span of x behind the data (e.g. a perturbation's window), labelled at its top
+    double x0 = 0, x1 = 0;
+    std::string label{};
+};
+
 struct Panel {
     std::string title{};             // small bold text above the panel's top-left corner, e.g. "(a) N = 40"
     std::string xlabel{}, ylabel{};  // with units, e.g. "arc length from release s (m)"
@@ -61,6 +68,7 @@ struct Panel {
     std::vector<Series> series{};
     std::vector<HLine> hlines{};
     std::vector<VLine> vlines{};
+    std::vector<VBand> vbands{};
     enum class LegendPos { top_left, top_right, bottom_left, bottom_right, none } legend = LegendPos::top_right;
 };
 
@@ -95,6 +103,9 @@ struct Figure {
 // half-written file. Throws std::runtime_error naming the file on failure and std::invalid_argument
 // on inconsistent input (x and y sizes differ, a map cell index out of range, nothing to draw).
 void write_figure(const Figure& fig, const std::filesystem::path& stem, double png_scale = 2.0);
+
+// The figure rasterised in memory at `scale` pixels per pt (a movie's plot panels), RGB, on white.
+Image render_figure_image(const Figure& fig, double scale);
 
 // The figure's height in pt (the PNG is png_scale × this, rounded).
 double figure_height_pt(const Figure& fig);

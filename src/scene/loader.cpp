@@ -72,6 +72,10 @@ constexpr std::pair<std::string_view, NoisyQuantity> kNoisyQuantities[] = {
 constexpr int kMaxMembers = 100000;
 constexpr std::pair<std::string_view, MovieFormat> kMovieFormats[] = {
     {"mp4", MovieFormat::mp4}, {"png", MovieFormat::png}, {"both", MovieFormat::both}};
+constexpr std::pair<std::string_view, PanelQuantity> kPanelQuantities[] = {
+    {"eps_T", PanelQuantity::eps_T},           {"eps_max", PanelQuantity::eps_max},
+    {"phi1_deg", PanelQuantity::phi1_deg},     {"takeoff_deg", PanelQuantity::takeoff_deg},
+    {"web_length_m", PanelQuantity::web_length_m}, {"nodes", PanelQuantity::nodes}};
 constexpr std::pair<std::string_view, ViewKind> kViews[] = {{"side", ViewKind::side}, {"3d", ViewKind::three_d}};
 constexpr std::pair<std::string_view, std::string_view> kColormaps[] = {
     {"viridis", "viridis"}, {"magma", "magma"}, {"inferno", "inferno"}, {"plasma", "plasma"},
@@ -619,6 +623,18 @@ void Loader::read_movie(const Field& section) {
         {"height", store(m.height, 16, 2160), {"frame height in pixels (even)"}},
         {"preset", [&](const Field& f) { m.preset = std::string(choice(f, kPresets)); }, {"the x264 speed preset", "choice", "", "veryfast", "ultrafast | superfast | veryfast | faster | fast | medium | slow"}},
         {"crf", store(m.crf, 0, 51), {"x264 quality: lower is better, 0 lossless"}},
+        {"layout",
+         [&](const Field& f) {
+             read_map(f, {
+                 {"panels",
+                  [&](const Field& list) {
+                      read_list(list, "a sequence of timeseries columns",
+                                "a sequence of " + join(names(kPanelQuantities), ", "),
+                                [&](const Field& item) { m.layout.panels.push_back(choice(item, kPanelQuantities)); });
+                  }, {"timeseries columns plotted beside the view, top to bottom, with a moving cursor", "list", "", "[] (the view alone)", "eps_T, eps_max, phi1_deg, takeoff_deg, web_length_m, nodes; at most 4"}},
+                 {"panel_width_px", store(m.layout.panel_width_px, 160, 3680), {"the plot column's width in pixels (the view gets the rest)"}},
+             });
+         }, {"the view beside plot panels (the keys below)", "map", "", "{}", "panels, panel_width_px"}},
         {"captions",
          [&](const Field& f) {
              if (reference_) return read_caption(Field{YAML::Node(), child_of(f.key, "N"), Where{}});
@@ -920,6 +936,17 @@ void Loader::check_relations() {
              "is member " + std::to_string(ens.member) + " of an ensemble of " + std::to_string(ens.members) +
                  "; valid: integers in [0, " + std::to_string(ens.members - 1) + "]");
 
+    const MovieOutput& movie = scene_.outputs.movie;
+    if (movie.layout.panels.size() > 4)
+        fail(where_of("outputs.movie.layout.panels"), "outputs.movie.layout.panels",
+             std::to_string(movie.layout.panels.size()) + " panels; valid: at most 4");
+    if (!movie.layout.panels.empty() && movie.width - movie.layout.panel_width_px < 160)
+        fail(given_.contains("outputs.movie.layout.panel_width_px") ? where_of("outputs.movie.layout.panel_width_px")
+                                                                     : where_of("outputs.movie.layout.panels"),
+             "outputs.movie.layout.panel_width_px",
+             "leaves the view " + std::to_string(movie.width - movie.layout.panel_width_px) + " of the movie's " +
+                 std::to_string(movie.width) + " pixels; valid: at most " + std::to_string(movie.width - 160) +
+                 " (the view keeps at least 160)");
     if (scene_.render.zoom_inset_m > 0 && scene_.render.view != ViewKind::side)
         fail(where_of("render.zoom_inset_m"), "render.zoom_inset_m",
              "applies to render.view: side only, and this scene's view is 3d; valid: 0, or render.view: side");

@@ -117,6 +117,15 @@ struct TimeControl {
 
 enum class MovieFormat { mp4, png, both };
 
+// A timeseries column a movie's plot panel can show (outputs.movie.layout.panels).
+enum class PanelQuantity { eps_T, eps_max, phi1_deg, takeoff_deg, web_length_m, nodes };
+
+// outputs.movie.layout: the draw view beside a column of plot panels, stacked with equal heights.
+struct MovieLayout {
+    std::vector<PanelQuantity> panels;  // empty: the draw view alone
+    int panel_width_px = 480;           // the plot column's width; the view gets the rest
+};
+
 // outputs.movie: frames at fixed simulated-time spacing sim_seconds_per_video_second / fps.
 // Text shown over the frames whose simulated time t has from_s <= t < to_s.
 struct Caption {
@@ -134,6 +143,7 @@ struct MovieOutput {
     std::string preset = "veryfast";  // x264 preset
     int crf = 20;
     std::vector<Caption> captions;  // also drawn on snapshots at those times
+    MovieLayout layout;
 };
 
 struct Outputs {
