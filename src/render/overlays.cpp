@@ -187,16 +187,17 @@ std::vector<std::string> wrap(const FontAtlas& font, const std::string& text, fl
     return lines;
 }
 
-// The captions of the moment, centred at the top between the HUD and the colour bar: the web
-// runs down the middle of the side view to the attach point at the bottom, and the release point
-// sits below the top tenth of the frame.
+// The captions of the moment, at the top between the HUD and the frame's right edge (or the zoom
+// inset): the web runs down the middle of the side view to the attach point at the bottom, and the
+// release point sits below the top tenth of the frame. The HUD's width is taken from its title and
+// its widest line's template, so that the captions do not move with the values.
 void captions(OverlayCanvas& o) {
     const RenderSettings& set = o.set;
-    const double W = set.width, H = set.height, pad = std::round(H * 0.03);
-    const double left = std::round(0.25 * W), inner = 0.6 * pad;
-    const double right = set.zoom_inset_m > 0 && set.view == ViewKind::side
-                             ? std::min(std::round(0.75 * W), zoom_inset_rect(set).x0 - pad)
-                             : std::round(0.75 * W);
+    const double W = set.width, H = set.height, pad = std::round(H * 0.03), inner = 0.6 * pad;
+    const double hud_w = std::max(static_cast<double>(o.font_title.measure(set.title)),
+                                  static_cast<double>(o.font.measure("εmax = 00.000 %")));
+    const double left = pad + hud_w + 2 * pad * 0.6 + pad;
+    const double right = set.zoom_inset_m > 0 && set.view == ViewKind::side ? zoom_inset_rect(set).x0 - pad : W - pad;
     std::vector<std::string> lines;
     for (const TimedCaption* c : active_captions(o))
         for (std::string& l : wrap(o.font, c->text, static_cast<float>(right - left - 2 * inner))) lines.push_back(std::move(l));
