@@ -25,18 +25,24 @@ const char* column_name(PanelQuantity q) {
     return "";
 }
 
-std::string perturbation_label(const Perturbation& p) {
-    char factor[32];
-    std::snprintf(factor, sizeof factor, " x%.3g", p.factor);
+// "E x0.85", or for the draw and the speed the value itself ("draw 3.5 %").
+std::string perturbation_label(const Perturbation& p, const Scene& scene) {
+    char text[64];
     switch (p.quantity) {
-        case PerturbedQuantity::youngs_modulus: return std::string("E") + factor;
-        case PerturbedQuantity::grammage: return std::string("grammage") + factor;
-        case PerturbedQuantity::viscosity: return std::string("ν") + factor;
-        case PerturbedQuantity::adhesion_roll1: return std::string("adhesion") + factor;
-        case PerturbedQuantity::draw: return std::string("draw") + factor;
-        case PerturbedQuantity::machine_speed: return std::string("speed") + factor;
+        case PerturbedQuantity::draw:
+            std::snprintf(text, sizeof text, "draw %.3g %%", 100 * p.factor * scene.machine.draw);
+            return text;
+        case PerturbedQuantity::machine_speed:
+            std::snprintf(text, sizeof text, "v2 %.4g m/min", 60 * p.factor * scene.machine.speed_m_per_s);
+            return text;
+        default: break;
     }
-    return "";
+    const char* name = p.quantity == PerturbedQuantity::youngs_modulus ? "E"
+                       : p.quantity == PerturbedQuantity::grammage     ? "grammage"
+                       : p.quantity == PerturbedQuantity::viscosity    ? "ν"
+                                                                        : "adhesion";
+    std::snprintf(text, sizeof text, "%s x%.3g", name, p.factor);
+    return text;
 }
 
 }  // namespace
@@ -91,7 +97,7 @@ Image movie_panels(const Scene& scene, const std::vector<SampleRow>& rows, std::
         }
         for (const Perturbation& pert : scene.perturbations) {
             const double end = pert.start_s + pert.duration_s + (pert.shape == RampShape::step ? 0.0 : pert.ramp_s);
-            p.vbands.push_back({pert.start_s, std::isfinite(end) ? end : t1, perturbation_label(pert)});
+            p.vbands.push_back({pert.start_s, std::isfinite(end) ? end : t1, perturbation_label(pert, scene)});
         }
         p.vlines.push_back({t_s, ""});  // the cursor
         fig.panels.push_back(std::move(p));
