@@ -1,6 +1,7 @@
 #include "app/folder_diff.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <set>
 #include <stdexcept>
