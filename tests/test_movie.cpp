@@ -12,6 +12,9 @@
 
 #include "cli_helpers.hpp"
 #include "encode/png.hpp"
+#include "render/overlays.hpp"
+#include "scene/loader.hpp"
+#include "scene/movie_timing.hpp"
 #include "video_probe.hpp"
 
 using namespace opendraw;
@@ -108,5 +111,71 @@ TEST(Movie, InterruptKeepsThePreviousMovieAndLeavesAPlayableIncompleteOne) {
     const VideoInfo v = probe_video((dir / "out" / "movie.incomplete.mp4").string());
     EXPECT_GT(v.frames, 0);
     EXPECT_LT(v.frames, 1501);
+    fs::remove_all(dir);
+}
+
+// A constant rate: frame k at start_s + k * rate / fps exactly, the last at or before end_s.
+TEST(MovieTiming, ConstantRateIsTheStartPlusWholeIntervals) {
+    Scene s;
+    s.time.end_s = 0.02;
+    s.outputs.movie.enabled = true;
+    s.outputs.movie.fps = 10;
+    s.outputs.movie.sim_seconds_per_video_second = 0.01;
+    const std::vector<double> t = movie_frame_times(s, kMaxMovieFrames);
+    ASSERT_EQ(t.size(), 21u);  // 0, 1, ..., 20 ms
+    for (std::size_t k = 0; k < t.size(); ++k) EXPECT_EQ(t[k], static_cast<double>(k) * (0.01 / 10));
+}
+
+// A slow-down: the time-lapse rate far from the instants, the slow rate at them, a smooth bend
+// between (no jump in the frames' spacing), around each perturbation's start and end too.
+TEST(MovieTiming, SlowDownBendsSmoothlyAroundTheInstants) {
+    Scene s;
+    s.time.end_s = 12.0;
+    MovieOutput& m = s.outputs.movie;
+    m.enabled = true;
+    m.fps = 30;
+    m.sim_seconds_per_video_second = 1.0;
+    m.slow_down.at_s = {3.0};
+    m.slow_down.at_perturbations = true;
+    m.slow_down.sim_seconds_per_video_second = 0.01;
+    m.slow_down.width_s = 0.2;
+    s.perturbations.push_back({PerturbedQuantity::youngs_modulus, RampShape::step, 6.0, 3.0, 0.0, 0.85});
+    EXPECT_EQ(slow_down_instants(s), (std::vector<double>{3.0, 6.0, 9.0}));
+    const std::vector<double> t = movie_frame_times(s, kMaxMovieFrames);
+    ASSERT_GT(t.size(), 3u);
+    double worst_ratio = 1, spacing_at_3 = 0, spacing_at_1 = 0;
+    for (std::size_t k = 1; k + 1 < t.size(); ++k) {
+        const double a = t[k] - t[k - 1], b = t[k + 1] - t[k];
+        ASSERT_GT(a, 0.0);
+        worst_ratio = std::max(worst_ratio, std::max(a / b, b / a));
+        if (t[k] <= 3.0 && t[k + 1] > 3.0) spacing_at_3 = b;
+        if (t[k] <= 1.0 && t[k + 1] > 1.0) spacing_at_1 = b;
+    }
+    std::printf("%zu frames, spacing %.3g s at an instant, %.3g s far from them, worst neighbour ratio %.3f\n",
+                t.size(), spacing_at_3, spacing_at_1, worst_ratio);
+    EXPECT_NEAR(spacing_at_3, 0.01 / 30, 0.02 * 0.01 / 30);
+    EXPECT_NEAR(spacing_at_1, 1.0 / 30, 1e-3 / 30);
+    EXPECT_LT(worst_ratio, 1.2);  // smooth: no spacing jumps by more than a fifth between frames
+    EXPECT_LE(t.back(), s.time.end_s);
+    // The HUD's words for the rate.
+    EXPECT_EQ(render::playback_label(0.005), "1/200 real time");
+    EXPECT_EQ(render::playback_label(2.0), "2x real time");
+    EXPECT_EQ(render::playback_label(1.0), "real time");
+}
+
+// A slowed movie has one frame per instant of the schedule; its rate shows in the HUD.
+TEST(Movie, SlowDownGivesTheScheduledFrames) {
+    const fs::path dir = scratch_dir("slow_down");
+    write_text(dir / "m.yaml",
+               "name: slow\nweb: {viscosity_m2_per_s: 30}\ntime: {end_s: 0.04, sample_interval_s: 1.0e-3}\n"
+               "outputs:\n  movie:\n    fps: 10\n    sim_seconds_per_video_second: 0.01\n    width: 320\n    height: 180\n"
+               "    format: png\n    slow_down: {at_s: [0.02], sim_seconds_per_video_second: 0.001, width_s: 0.003}\n");
+    const CommandResult r = run_opendraw(dir, "run m.yaml --out out --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::size_t expected = movie_frame_times(load_scene((dir / "m.yaml").string()), kMaxMovieFrames).size();
+    std::size_t count = 0;
+    for (const auto& e : fs::directory_iterator(dir / "out" / "frames")) count += e.path().extension() == ".png";
+    EXPECT_EQ(count, expected);
+    EXPECT_GT(count, 41u);  // more frames than the 41 of the constant rate
     fs::remove_all(dir);
 }

@@ -510,5 +510,19 @@ TEST_F(SceneLoader, MovieLayoutNamesTimeseriesColumnsAndLeavesTheViewRoom) {
                  {"did you mean 'panels'"});
 }
 
+TEST_F(SceneLoader, SlowDownIsSlowerThanTheMovieAndSomewhere) {
+    const std::string head = "outputs:\n  movie:\n    sim_seconds_per_video_second: 0.5\n    slow_down: ";
+    const Scene s = load(head + "{at_s: [0.2], sim_seconds_per_video_second: 0.01}\n");
+    EXPECT_TRUE(s.outputs.movie.slow_down.active());
+    EXPECT_DOUBLE_EQ(s.outputs.movie.slow_down.width_s, 0.5);
+    expect_error(head + "{at_s: [0.2], sim_seconds_per_video_second: 0.5}\n",
+                 "4:outputs.movie.slow_down.sim_seconds_per_video_second: ", {"must be slower than the movie's rate", "valid: (0, 0.5) s"});
+    EXPECT_FALSE(load(head + "{at_s: [0.2]}\n").outputs.movie.slow_down.active());  // no slow rate: none
+    expect_error(head + "{sim_seconds_per_video_second: 0.01}\n", "4:outputs.movie.slow_down: ", {"slows down nowhere"});
+    expect_error(head + "{at_s: [-1], sim_seconds_per_video_second: 0.01}\n", "4:outputs.movie.slow_down.at_s.0: ", {">= 0 s"});
+    expect_error(head + "{at_s: [0.2], sim_seconds_per_video_second: 0.01, width_s: 0}\n",
+                 "4:outputs.movie.slow_down.width_s: ", {"> 0 s"});
+}
+
 }  // namespace
 }  // namespace opendraw

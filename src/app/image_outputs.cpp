@@ -13,6 +13,7 @@
 #include "encode/png.hpp"
 #include "observe/atomic_file.hpp"
 #include "app/movie_panels.hpp"
+#include "scene/movie_timing.hpp"
 #include "render/renderer.hpp"
 
 namespace opendraw {
@@ -101,6 +102,7 @@ struct ImageOutputs::Impl {
     std::optional<Mp4Position> mp4_resume;  // where a resumed movie goes on
     std::vector<std::pair<double, double>> history;
     std::vector<SampleRow> rows;  // beside history, for the plot panels (outputs.movie.layout)
+    const std::vector<double> slow_down_instants_ = slow_down_instants(scene);
     std::vector<PendingFrame> pending;  // the frames of the open segment
     long movie_frames = 0;              // handed to the encoder, the resumed movie's included
     std::thread worker;
@@ -143,7 +145,8 @@ struct ImageOutputs::Impl {
             seen.assign(history.begin(), history.begin() + static_cast<std::ptrdiff_t>(history_size));
             shown = &seen;
         }
-        const FrameInput in{&snap, shown};
+        // A movie whose rate bends shows it; a constant rate needs no HUD line.
+        const FrameInput in{&snap, shown, m.slow_down.active() ? movie_rate(m, slow_down_instants_, snap.t_s) : 0.0};
         Image img = renderer->render(in);
         if (panel_w > 0) img = side_by_side(img, movie_panels(scene, rows, history_size, snap.t_s, panel_w, m.height));
         if (want_png && !again) {

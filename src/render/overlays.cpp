@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace opendraw::render {
@@ -50,13 +51,14 @@ void hud(OverlayCanvas& o) {
     const RenderSettings& set = o.set;
     const float c[4] = {kText.r, kText.g, kText.b, 1.0f};
     const double pad = std::round(set.height * 0.03);
-    const std::vector<std::string> lines = {
+    std::vector<std::string> lines = {
         "t = " + fixed(s.t_s, 6) + " s",
         "εT = " + fixed(100 * s.eps_T, 3) + " %",
         "εmax = " + fixed(100 * s.eps_max, 3) + " %",
         "φ1 = " + fixed(s.phi1_deg, 2) + "°",
         "nodes = " + std::to_string(s.nodes),
     };
+    if (o.in.playback_rate > 0) lines.push_back("playback " + playback_label(o.in.playback_rate));
     double width = o.font_title.measure(set.title);
     for (const auto& l : lines) width = std::max(width, static_cast<double>(o.font.measure(l)));
     const double lh = o.font.line_height();
@@ -194,8 +196,9 @@ std::vector<std::string> wrap(const FontAtlas& font, const std::string& text, fl
 void captions(OverlayCanvas& o) {
     const RenderSettings& set = o.set;
     const double W = set.width, H = set.height, pad = std::round(H * 0.03), inner = 0.6 * pad;
-    const double hud_w = std::max(static_cast<double>(o.font_title.measure(set.title)),
-                                  static_cast<double>(o.font.measure("εmax = 00.000 %")));
+    const double hud_w = std::max({static_cast<double>(o.font_title.measure(set.title)),
+                                   static_cast<double>(o.font.measure("εmax = 00.000 %")),
+                                   o.in.playback_rate > 0 ? o.font.measure("playback 1/000 real time") : 0.0});
     const double left = pad + hud_w + 2 * pad * 0.6 + pad;
     const double right = set.zoom_inset_m > 0 && set.view == ViewKind::side ? zoom_inset_rect(set).x0 - pad : W - pad;
     std::vector<std::string> lines;
@@ -233,6 +236,14 @@ void zoom_inset_frame(OverlayCanvas& o) {
 bool always(const OverlayCanvas&) { return true; }
 
 }  // namespace
+
+std::string playback_label(double rate) {
+    char buf[48];
+    if (std::abs(rate - 1.0) < 1e-9) return "real time";
+    if (rate < 1.0) std::snprintf(buf, sizeof buf, "1/%.3g real time", 1.0 / rate);
+    else std::snprintf(buf, sizeof buf, "%.3gx real time", rate);
+    return buf;
+}
 
 // The one list: each view draws its entries in this order.
 const std::vector<Overlay>& overlays() {

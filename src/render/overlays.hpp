@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <functional>
+#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -57,6 +58,10 @@ inline PixelRect zoom_inset_rect(const RenderSettings& set) {
     const int h = static_cast<int>(std::lround(set.height * 0.36)), w = h * 4 / 3;
     return {set.width - pad - w, pad, set.width - pad, pad + h};
 }
+
+// The HUD's "1/200 real time", "2x real time" or "real time" for a movie's playback rate in
+// simulated seconds per second of video.
+std::string playback_label(double sim_seconds_per_video_second);
 
 // The radius of the phi1 arc about roll 1 in the side view, shared by the arc and its label.
 inline double phi1_arc_radius(const RenderGeometry& geo, double metres_per_px) { return geo.r1 + 34 * metres_per_px; }

@@ -50,6 +50,7 @@ struct RenderSettings {
 struct FrameInput {
     const Snapshot* web = nullptr;
     const std::vector<std::pair<double, double>>* eps_T_history = nullptr;  // (t, eps_T) so far, may be null
+    double playback_rate = 0;  // a movie's simulated seconds per second of video here, shown in the HUD; 0: none
 };
 
 class Renderer {

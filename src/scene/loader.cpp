@@ -4,6 +4,7 @@
 
 #include "scene/input_file.hpp"
 #include "scene/key_words.hpp"
+#include "scene/movie_timing.hpp"
 #include "scene/set_override.hpp"
 #include "scene/yaml_values.hpp"
 #include "scene/yaml_documents.hpp"
@@ -623,6 +624,20 @@ void Loader::read_movie(const Field& section) {
         {"height", store(m.height, 16, 2160), {"frame height in pixels (even)"}},
         {"preset", [&](const Field& f) { m.preset = std::string(choice(f, kPresets)); }, {"the x264 speed preset", "choice", "", "veryfast", "ultrafast | superfast | veryfast | faster | fast | medium | slow"}},
         {"crf", store(m.crf, 0, 51), {"x264 quality: lower is better, 0 lossless"}},
+        {"slow_down",
+         [&](const Field& f) {
+             SlowDown& sd = m.slow_down;
+             read_map(f, {
+                 {"at_s",
+                  [&](const Field& list) {
+                      read_list(list, "a sequence of times", "a sequence of times in s, e.g. [5.0, 8.0]",
+                                [&](const Field& item) { sd.at_s.push_back(number(item, at_least(0, "s"))); });
+                  }, {"the instants the movie slows down around", "list", "s", "[]", "times >= 0 s"}},
+                 {"at_perturbations", store(sd.at_perturbations), {"also slow down around each perturbation's start and end"}},
+                 {"sim_seconds_per_video_second", store(sd.sim_seconds_per_video_second, above(0, "s")), {"the rate at the instants (below the movie's own)", "number", "s", "0 (no slow-down)", "(0, outputs.movie.sim_seconds_per_video_second) s"}},
+                 {"width_s", store(sd.width_s, above(0, "s")), {"how far either side of an instant the movie is slowed (the rate's Gaussian width)"}},
+             });
+         }, {"a time-lapse that slows down around instants (the keys below)", "map", "", "{}", "at_s, at_perturbations, sim_seconds_per_video_second, width_s"}},
         {"layout",
          [&](const Field& f) {
              read_map(f, {
@@ -866,6 +881,24 @@ void Loader::check_relations() {
                      format(o.movie.sim_seconds_per_video_second) + " s); valid: >= " +
                      format((t.end_s - o.movie.start_s) * o.movie.fps / static_cast<double>(kMaxMovieFrames)) +
                      " s, or a later outputs.movie.start_s");
+        const SlowDown& sd = o.movie.slow_down;
+        if (sd.sim_seconds_per_video_second > 0 && !sd.active())
+            fail(where_of("outputs.movie.slow_down.sim_seconds_per_video_second"), "outputs.movie.slow_down",
+                 "slows down nowhere; valid: a sim_seconds_per_video_second > 0 with at_s or at_perturbations: true");
+        if (sd.active()) {
+            if (!(sd.sim_seconds_per_video_second < o.movie.sim_seconds_per_video_second))
+                fail(where_of("outputs.movie.slow_down.sim_seconds_per_video_second"),
+                     "outputs.movie.slow_down.sim_seconds_per_video_second",
+                     "must be slower than the movie's rate, " + format(o.movie.sim_seconds_per_video_second) +
+                         " s per second of video (got " + format(sd.sim_seconds_per_video_second) + "); valid: (0, " +
+                         format(o.movie.sim_seconds_per_video_second) + ") s");
+            const long n = static_cast<long>(movie_frame_times(scene_, kMaxMovieFrames).size());
+            if (n > kMaxMovieFrames)
+                fail(where_of("outputs.movie.slow_down.sim_seconds_per_video_second"),
+                     "outputs.movie.slow_down.sim_seconds_per_video_second",
+                     "gives more than the limit of " + std::to_string(kMaxMovieFrames) +
+                         " frames per movie; valid: a faster slow-down rate, a narrower width_s or fewer instants");
+        }
     }
     const RenderOptions& r = scene_.render;
     const double strain_max = r.strain_max < 0 ? scene_.web.break_strain : r.strain_max;

@@ -117,6 +117,16 @@ struct TimeControl {
 
 enum class MovieFormat { mp4, png, both };
 
+// outputs.movie.slow_down: the frame rate in simulated time bends from the movie's rate (a
+// time-lapse) to this one around the instants named, over about width_s either side.
+struct SlowDown {
+    std::vector<double> at_s;                 // instants to slow down around
+    bool at_perturbations = false;            // also each perturbation's start and end
+    double sim_seconds_per_video_second = 0;  // the rate at the instants; 0: no slow-down
+    double width_s = 0.5;
+    bool active() const { return sim_seconds_per_video_second > 0 && (!at_s.empty() || at_perturbations); }
+};
+
 // A timeseries column a movie's plot panel can show (outputs.movie.layout.panels).
 enum class PanelQuantity { eps_T, eps_max, phi1_deg, takeoff_deg, web_length_m, nodes };
 
@@ -144,6 +154,7 @@ struct MovieOutput {
     int crf = 20;
     std::vector<Caption> captions;  // also drawn on snapshots at those times
     MovieLayout layout;
+    SlowDown slow_down;
 };
 
 struct Outputs {

@@ -19,6 +19,8 @@
 #include "model/initial_state.hpp"
 #include "model/model.hpp"
 #include "model/open_draw_system.hpp"
+#include "scene/loader.hpp"
+#include "scene/movie_timing.hpp"
 #include "sim/verdict.hpp"
 
 namespace opendraw {
@@ -156,12 +158,16 @@ RunResult simulate(const Scene& scene, const std::vector<Observer*>& observers, 
     std::sort(profile_times.begin(), profile_times.end());
     std::size_t next_profile = 0;
     long next_sample = static_cast<long>(std::ceil(state.t / scene.time.sample_interval_s - 1e-9));
-    // Movie frames at start + k * interval (exact instants), and snapshot pictures.
+    // Movie frames at the schedule's exact instants (scene/movie_timing), and snapshot pictures.
     const MovieOutput& movie = scene.outputs.movie;
     const bool frames = opts.images && movie.enabled;
-    const double frame_interval = movie.sim_seconds_per_video_second / movie.fps;
-    long next_frame = frames ? std::max(0L, static_cast<long>(std::ceil((state.t - movie.start_s) / frame_interval - 1e-9))) : 0;
-    auto frame_time = [&](long k) { return movie.start_s + k * frame_interval; };
+    const std::vector<double> frame_times = frames ? movie_frame_times(scene, kMaxMovieFrames) : std::vector<double>{};
+    const double frame_slack = 1e-9 * movie.sim_seconds_per_video_second / movie.fps;
+    long next_frame = static_cast<long>(std::lower_bound(frame_times.begin(), frame_times.end(), state.t - frame_slack) -
+                                        frame_times.begin());
+    auto frame_time = [&](long k) {
+        return k < static_cast<long>(frame_times.size()) ? frame_times[k] : std::numeric_limits<double>::infinity();
+    };
     std::vector<double> snapshot_times = opts.images ? scene.outputs.snapshot_times_s : std::vector<double>{};
     std::size_t next_snapshot = 0;
     // A run continued from a given state skips the instants before its start.
