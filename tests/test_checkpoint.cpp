@@ -21,6 +21,7 @@
 #include "cli_helpers.hpp"
 #include "observe/archive.hpp"
 #include "observe/checkpoint_file.hpp"
+#include "observe/frame_store.hpp"
 #include "scene/loader.hpp"
 #include "video_probe.hpp"
 
@@ -71,13 +72,15 @@ void expect_same_outputs(const fs::path& a, const fs::path& b, const std::string
 
 // One run into `dir`: stopped at the given steps (each a checkpoint, then a resume), to the end.
 // Returns the exit codes of its parts.
-std::vector<int> run_in_parts(const Scene& scene, const fs::path& dir, const std::vector<long>& stops, bool render) {
+std::vector<int> run_in_parts(const Scene& scene, const fs::path& dir, const std::vector<long>& stops, bool render,
+                              bool frames_as_states = false) {
     fs::create_directories(dir);
     std::vector<int> codes;
     for (std::size_t part = 0; part <= stops.size(); ++part) {
         SceneRunOptions o;
         o.quiet = true;
         o.render = render;
+        o.frames_as_states = frames_as_states;
         o.report_failure = false;
         o.resume = part > 0;
         o.checkpoint_stop_at_call = part < stops.size() ? stops[part] : -1;
@@ -163,6 +166,25 @@ TEST(Checkpoint, ResumedMovieIsTheSameMovie) { expect_resumed_movie_is_the_same(
 
 TEST(Checkpoint, ResumedCompositeMovieIsTheSameMovie) {
     expect_resumed_movie_is_the_same(", layout: {panels: [eps_T, phi1_deg], panel_width_px: 160}");
+}
+
+// A sweep movie plot's runs keep their frames as states (frames.states): a resumed run keeps
+// those taken before its checkpoint and writes the same file.
+TEST(Checkpoint, ResumedFrameStatesAreTheSame) {
+    const fs::path dir = scratch_dir("ck_states");
+    write_text(dir / "s.yaml", "name: cks\nnumerics: {nodes: 20}\ntime: {end_s: 0.012, sample_interval_s: 1.0e-4}\n"
+                               "outputs:\n  movie: {fps: 10, sim_seconds_per_video_second: 0.002, start_s: 0.002}\n");
+    const Scene scene = load_scene((dir / "s.yaml").string());
+    ASSERT_EQ(run_in_parts(scene, dir / "whole", {}, true, true), std::vector<int>{0});
+    ASSERT_TRUE(fs::exists(dir / "whole" / kFrameStatesFile));
+    EXPECT_FALSE(fs::exists(dir / "whole" / "movie.mp4"));
+    EXPECT_EQ(read_frame_states(dir / "whole" / kFrameStatesFile).size(), 51u);  // 2 to 12 ms, every 0.2 ms
+    const long steps = std::stol(std::regex_replace(read_text(dir / "whole" / "summary.json"),
+                                                    std::regex("(.|\\n)*\"steps\": *([0-9]+)(.|\\n)*"), "$2"));
+    ASSERT_EQ(run_in_parts(scene, dir / "parts", {steps / 3, steps / 3}, true, true),
+              (std::vector<int>{kCheckpointedExit, kCheckpointedExit, 0}));
+    expect_same_outputs(dir / "whole", dir / "parts", "frame states stopped twice");
+    fs::remove_all(dir);
 }
 
 // A checkpoint written by the clock (outputs.checkpoint_every_s) leaves the run as it was: the

@@ -109,6 +109,26 @@ Image render_movie_case(const std::string& name, const std::string& extra = "") 
     return img;
 }
 
+// The golden comparison movie's still (tests/golden/comparison.sweep.yaml), its sweep file edited
+// by `edit` (a text and its replacement) for the deliberate failures.
+Image render_comparison_case(const std::string& from = "", const std::string& to = "") {
+    const fs::path out = scratch_dir("golden_comparison");
+    const fs::path golden_dir = fs::path(OPENDRAW_SOURCE_DIR) / "tests/golden";
+    std::string sweep = read_text(golden_dir / "comparison.sweep.yaml");
+    sweep.replace(sweep.find("scene: comparison/"), 18, "scene: " + (golden_dir / "comparison").string() + "/");
+    if (!from.empty()) {
+        const std::size_t at = sweep.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos) sweep.replace(at, from.size(), to);
+    }
+    write_text(out / "comparison.sweep.yaml", sweep);
+    const CommandResult r = run_opendraw(out, "sweep comparison.sweep.yaml --render --quiet --out out");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const Image img = read_png(out / "out/comparison.png");
+    fs::remove_all(out);
+    return img;
+}
+
 Image golden(const std::string& name) { return read_png(fs::path(OPENDRAW_SOURCE_DIR) / "tests/golden" / (name + ".png")); }
 
 double metric(const Image& a, const Image& b) { return compare_images(a, b).metric; }
@@ -186,4 +206,27 @@ TEST(GoldenFrames, CompositeFrameMatchesAndWrongPanelsFail) {
     EXPECT_GT(other_panel, kGoldenTolerancePercent);
     EXPECT_GT(other_time, kGoldenTolerancePercent);
     EXPECT_GT(no_panels, kGoldenTolerancePercent);
+}
+
+// A sweep's comparison movie: two runs' views stacked on one clock beside one eps_T plot, the
+// second run's pane saying that it ended. Its golden fails when the runs trade places, when the
+// still stands at another instant, when the plot shows another column, and when the second run
+// has not ended (no note).
+TEST(GoldenFrames, ComparisonMovieStillMatchesAndWrongOnesFail) {
+    const Image good = golden("comparison");
+    const double m = metric(render_comparison_case(), good);
+    std::printf("comparison: %.4f%% of pixels differ from tests/golden/comparison.png\n", m);
+    EXPECT_LE(m, kGoldenTolerancePercent);
+    const std::string a = "  - {label: \"20 ms drop\", set: {perturbations.0.duration_s: 0.02}}\n";
+    const std::string b = "  - {label: \"30 ms drop\", set: {perturbations.0.duration_s: 0.03, time.end_s: 0.05}}\n";
+    const double swapped = metric(render_comparison_case(a + b, b + a), good);
+    const double other_time = metric(render_comparison_case("still_at_s: 0.054", "still_at_s: 0.036"), good);
+    const double other_column = metric(render_comparison_case("y: eps_T", "y: phi1_deg"), good);
+    const double not_ended = metric(render_comparison_case(", time.end_s: 0.05", ""), good);
+    std::printf("runs swapped %.3f%%, another instant %.3f%%, another column %.3f%%, second run not ended %.3f%%\n",
+                swapped, other_time, other_column, not_ended);
+    EXPECT_GT(swapped, kGoldenTolerancePercent);
+    EXPECT_GT(other_time, kGoldenTolerancePercent);
+    EXPECT_GT(other_column, kGoldenTolerancePercent);
+    EXPECT_GT(not_ended, kGoldenTolerancePercent);
 }

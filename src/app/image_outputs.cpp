@@ -340,7 +340,9 @@ ImageOutputs::~ImageOutputs() {
 void ImageOutputs::on_sample(const Snapshot& s) {
     impl_->push(Item{ItemKind::sample, {}, s.t_s, s.eps_T, SampleRow::of(s)});
 }
-void ImageOutputs::on_frame(const Snapshot& s) { impl_->push(Item{ItemKind::frame, s, 0, 0}); }
+void ImageOutputs::on_frame(const Snapshot& s) {
+    if (impl_->scene.outputs.movie.enabled) impl_->push(Item{ItemKind::frame, s, 0, 0});  // else a FrameStore keeps them
+}
 void ImageOutputs::on_snapshot_time(const Snapshot& s) { impl_->push(Item{ItemKind::snapshot, s, 0, 0}); }
 
 void ImageOutputs::commit() {

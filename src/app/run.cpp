@@ -17,6 +17,7 @@
 #include "observe/atomic_file.hpp"
 #include "observe/checkpoint_file.hpp"
 #include "observe/folder_lock.hpp"
+#include "observe/frame_store.hpp"
 #include "observe/summary.hpp"
 #include "observe/writers.hpp"
 #include "scene/loader.hpp"
@@ -118,7 +119,9 @@ SceneRun run_open_draw(const Scene& scene, const fs::path& dir, const SceneRunOp
     const fs::path checkpoint_path = dir / kCheckpointFile;
     // The checkpoint is read and checked before any output file is opened.
     CheckpointHeader header{build_id(), scene_hash(scene), scene.name, 0.0};
-    header.scene_name += opts.images ? " (pictures)" : " (no pictures)";  // the observers differ
+    // Frames kept as states go to a FrameStore, and the pictures are the snapshots alone.
+    const bool states = opts.images && run_opts.frames_as_states && scene.outputs.movie.enabled;
+    header.scene_name += !opts.images ? " (no pictures)" : states ? " (pictures, frame states)" : " (pictures)";  // the observers differ
     std::string payload;
     if (run_opts.resume) {
         CheckpointHeader stored;
@@ -136,12 +139,16 @@ SceneRun run_open_draw(const Scene& scene, const fs::path& dir, const SceneRunOp
     if (opts.progress_log_every_s > 0) opts.progress = false;
     opts.cancel = &g_interrupted;  // set only inside an InterruptScope
     // No picture asked for (or --no-render): no GL context, no renderer, no encoder.
+    Scene picture_scene = scene;
+    if (states) picture_scene.outputs.movie.enabled = false;
     std::unique_ptr<ImageOutputs> images;
-    if (opts.images)
-        images = run_opts.resume ? std::make_unique<ImageOutputs>(scene, dir, ImageOutputs::Resume{})
-                                 : std::make_unique<ImageOutputs>(scene, dir);
+    if (opts.images && picture_scene.outputs.any_image())
+        images = run_opts.resume ? std::make_unique<ImageOutputs>(picture_scene, dir, ImageOutputs::Resume{})
+                                 : std::make_unique<ImageOutputs>(picture_scene, dir);
+    FrameStore frame_states;
     std::vector<Observer*> observers = {&timeseries, &profiles};
     if (images) observers.push_back(images.get());
+    if (states) observers.push_back(&frame_states);
     observers.insert(observers.end(), run_opts.observers.begin(), run_opts.observers.end());
     CheckpointClock clock(scene.outputs.checkpoint_every_s, run_opts.checkpoint_stop_at_call);
     CheckpointHooks hooks;
@@ -171,6 +178,7 @@ SceneRun run_open_draw(const Scene& scene, const fs::path& dir, const SceneRunOp
         if (r.status == "diverged") images->abandon();
         else images->commit();
     }
+    if (states) frame_states.write(dir / kFrameStatesFile);
     timeseries.commit();
     profiles.commit();
     write_file_atomically(dir / "summary.json", open_draw_summary_json(scene, r));
@@ -196,10 +204,12 @@ SceneRun run_open_draw(const Scene& scene, const fs::path& dir, const SceneRunOp
     std::string files = "summary.json,timeseries.csv";
     if (!scene.outputs.profile_times_s.empty()) files += ",profile_*.csv";
     if (opts.images && !scene.outputs.snapshot_times_s.empty()) files += ",snapshot_*.png";
-    if (opts.images && scene.outputs.movie.enabled && scene.outputs.movie.format != MovieFormat::png) files += ",movie.mp4";
-    if (opts.images && scene.outputs.movie.enabled && scene.outputs.movie.format != MovieFormat::mp4) files += ",frames/";
+    const MovieOutput& movie = picture_scene.outputs.movie;
+    if (opts.images && movie.enabled && movie.format != MovieFormat::png) files += ",movie.mp4";
+    if (opts.images && movie.enabled && movie.format != MovieFormat::mp4) files += ",frames/";
+    if (states) files += std::string(",") + kFrameStatesFile;
     say(quiet, "wrote " + dir.string() + "/{" + files + "}");
-    if (opts.images && scene.outputs.movie.enabled && scene.outputs.movie.format != MovieFormat::png)
+    if (opts.images && movie.enabled && movie.format != MovieFormat::png)
         say(quiet, "movie: " + (dir / "movie.mp4").string());
     return {0, r};
 }

@@ -22,6 +22,9 @@ struct SceneRunOptions {
     double progress_log_every_s = 0;   // > 0: a progress line this often on stderr, terminal or not
     bool resume = false;               // continue from <dir>/checkpoint.bin (CheckpointError if unusable)
     long checkpoint_stop_at_call = -1;  // >= 0: checkpoint and stop at that step, as on SIGTERM (tests)
+    // The movie's frames kept as web states (frames.states, for a sweep's movie plot) instead
+    // of encoded; with render only.
+    bool frames_as_states = false;
 };
 struct SceneRun {
     int exit_code = 0;

@@ -18,9 +18,12 @@
 #include "app/ensemble_report.hpp"
 #include "app/run.hpp"
 #include "app/sweep_figures.hpp"
+#include "app/sweep_movie.hpp"
 #include "app/sweep_table.hpp"
 #include "observe/atomic_file.hpp"
 #include "observe/checkpoint_file.hpp"
+#include "observe/frame_store.hpp"
+#include "scene/movie_timing.hpp"
 #include "scene/loader.hpp"
 #include "scene/sweep_loader.hpp"
 
@@ -50,8 +53,15 @@ constexpr const char* kRowFile = "row.csv";
 
 std::string row_identity(const Sweep& sweep, const SweepRun& run, const Scene& scene, bool render) {
     const std::string table = sweep_table_header(sweep) + run.label + "\n" + std::to_string(run.index);
+    // A movie plot's runs keep their frames as states on the sweep's shared clock.
+    std::string clock = "0";
+    if (render && sweep.movie) {
+        clock = "states";
+        for (double t : sweep.movie_clock_instants_s) clock += " " + format_number(t);
+    }
     return "# opendraw sweep row: scene " + hex64(scene_hash(scene)) + " build " + build_id() + " pictures " +
-           (render && scene.outputs.any_image() ? "1" : "0") + " table " + hex64(fnv1a64(table)) + "\n";
+           (render && scene.outputs.any_image() ? "1" : "0") + " frames " + hex64(fnv1a64(clock)) + " table " +
+           hex64(fnv1a64(table)) + "\n";
 }
 
 // The row of a finished run of the same identity, if its folder holds one.
@@ -74,6 +84,17 @@ int finish(const Sweep& sweep, const fs::path& dir, bool quiet) {
     if (sweep.members > 1)
         for (const fs::path& written : write_ensemble_report(sweep, dir, rows)) say(quiet, "ensemble: " + written.string());
     for (const fs::path& written : draw_sweep_figures(sweep, dir, rows)) say(quiet, "plot: " + written.string());
+    for (const SweepPlot& p : sweep.plots) {
+        if (p.kind != SweepPlotKind::movie) continue;
+        const bool have_frames = std::all_of(sweep.runs.begin(), sweep.runs.end(), [&](const SweepRun& r) {
+            return r.member > 0 || fs::exists(sweep_run_dir(sweep, dir, r.index) / kFrameStatesFile);
+        });
+        if (!have_frames) {
+            say(quiet, "plot " + p.name + ": a movie, made from the runs' frames; run the sweep with --render to make it");
+            continue;
+        }
+        for (const fs::path& written : draw_sweep_movie(sweep, p, dir, rows, !quiet)) say(quiet, "movie: " + written.string());
+    }
     say(quiet, "table: " + table.string());
     return 0;
 }
@@ -152,6 +173,7 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
             try {
                 Scene scene = load_scene(sweep.scene_path, run.sets);
                 scene.name = sweep.name + "/" + sweep_run_dir(sweep, "", run.index).filename().string();
+                if (sweep.movie) share_movie_clock(scene, sweep.movie_clock_instants_s);
                 const fs::path run_dir = sweep_run_dir(sweep, dir, run.index);
                 fs::create_directories(run_dir);
                 const FolderLock run_lock(run_dir, FolderLock::Mode::exclusive,
@@ -166,12 +188,14 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
                     continue;
                 }
                 fs::remove(run_dir / kRowFile);
+                fs::remove(run_dir / kFrameStatesFile);  // a movie plot must not compose another run's frames
                 write_file_atomically(run_dir / "scene.yaml", "# the resolved scene of this run; " + identity.substr(2) +
                                                                  scene.resolved_yaml + "\n");
                 RunStatsObserver stats;
                 SceneRunOptions opts;
                 opts.quiet = true;
                 opts.render = args.render;
+                opts.frames_as_states = args.render && sweep.movie;
                 opts.progress = false;
                 opts.progress_log_every_s = args.progress == ProgressMode::log ? args.progress_log_s : 0.0;
                 opts.report_failure = false;  // the sweep reports each run's failure itself

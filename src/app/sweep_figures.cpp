@@ -1,6 +1,7 @@
 #include "app/sweep_figures.hpp"
 
 #include "app/quantity_axis.hpp"
+#include "app/running_mean.hpp"
 
 #include "model/continuum_law.hpp"
 
@@ -91,19 +92,6 @@ std::string context(const Sweep& sweep, const Scene& scene, std::size_t runs_dra
 
 std::string caption(const SweepPlot& p, const Sweep& sweep, const Scene& scene, std::size_t runs_drawn) {
     return (p.caption.empty() ? "" : p.caption + " ") + context(sweep, scene, runs_drawn);
-}
-
-// Centred running mean over `window` seconds of t (samples need not be uniform).
-std::vector<double> running_mean(const std::vector<double>& t, const std::vector<double>& y, double window) {
-    std::vector<double> sum(y.size() + 1, 0.0), out(y.size());
-    for (std::size_t i = 0; i < y.size(); ++i) sum[i + 1] = sum[i] + y[i];
-    std::size_t lo = 0, hi = 0;
-    for (std::size_t i = 0; i < y.size(); ++i) {
-        while (t[lo] < t[i] - window / 2) ++lo;
-        while (hi < y.size() && t[hi] <= t[i] + window / 2) ++hi;
-        out[i] = (sum[hi] - sum[lo]) / static_cast<double>(hi - lo);
-    }
-    return out;
 }
 
 // At most ~2 points per output column: the min and max of each bucket, so that peaks survive.
@@ -443,6 +431,7 @@ std::vector<fs::path> draw_sweep_figures(const Sweep& sweep, const fs::path& dir
     for (const SweepPlot& p : sweep.plots) {
         plot::Figure fig;
         switch (p.kind) {
+            case SweepPlotKind::movie: continue;  // app/sweep_movie, from the runs' frames
             case SweepPlotKind::overlay: fig = overlay(p, sweep, dir, scenes.front()); break;
             case SweepPlotKind::versus: fig = versus(p, sweep, table, scenes.front()); break;
             case SweepPlotKind::profile: fig = profile(p, sweep, dir, scenes); break;

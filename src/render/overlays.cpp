@@ -40,7 +40,9 @@ void colour_bar(OverlayCanvas& o) {
         b.line(x0 - 2, y, x0 + bw + 8, y, 3, kBreak);
     }
     const std::string title = "bond strain";
-    o.font_small.layout(title, static_cast<float>(x0 + bw / 2 - o.font_small.measure(title) / 2),
+    // Centred over the bar, but inside the frame (a narrow view, such as a movie plot's pane).
+    const double title_w = o.font_small.measure(title);
+    o.font_small.layout(title, static_cast<float>(std::min(x0 + bw / 2 - title_w / 2, W - 4 - title_w)),
                       static_cast<float>(y0 - 12), c, text);
 }
 

@@ -19,6 +19,13 @@ std::vector<double> slow_down_instants(const Scene& scene) {
     return out;
 }
 
+void share_movie_clock(Scene& scene, const std::vector<double>& instants) {
+    SlowDown& sd = scene.outputs.movie.slow_down;
+    if (!sd.active()) return;
+    sd.at_s = instants;
+    sd.at_perturbations = false;
+}
+
 double movie_rate(const MovieOutput& movie, const std::vector<double>& instants, double t) {
     const double base = movie.sim_seconds_per_video_second;
     if (!movie.slow_down.active() || instants.empty()) return base;

@@ -19,6 +19,10 @@ std::vector<double> slow_down_instants(const Scene& scene);
 // R - (R - S) max_i exp(-((t - t_i) / w)^2), R the base rate, S the slow-down's, w its width.
 double movie_rate(const MovieOutput& movie, const std::vector<double>& instants, double t);
 
+// A sweep's movie plot puts every run on one clock: the slow-down (if any) keeps to `instants`
+// (the union of the runs' own) instead of each run's perturbations.
+void share_movie_clock(Scene& scene, const std::vector<double>& instants);
+
 // The frames' simulated times from outputs.movie.start_s up to time.end_s. At a constant rate,
 // start_s + k * rate / fps; with a slow-down, t_{k+1} = t_k + rate(t_k) / fps. Stops after
 // max_frames + 1 entries (a caller checking a limit sees that it is exceeded).

@@ -23,6 +23,7 @@ enum class SweepPlotKind {
     versus,   // one point per run: y against a swept key, one panel per y
     profile,  // a profile quantity along the web, one panel per run, with the continuum law P18
     map,      // status over two swept keys as a coloured map
+    movie,    // the runs' draw views side by side or stacked on one clock, with one overlaid plot (MP4)
 };
 
 // The plot kinds by the name a sweep file gives them: the one list the loader and its messages
@@ -32,6 +33,15 @@ inline constexpr std::pair<std::string_view, SweepPlotKind> kSweepPlotKinds[] = 
     {"versus", SweepPlotKind::versus},
     {"profile", SweepPlotKind::profile},
     {"map", SweepPlotKind::map},
+    {"movie", SweepPlotKind::movie},
+};
+
+// How a movie plot arranges the runs' views: one above the other (the plot to their right) or
+// side by side (the plot below them).
+enum class MoviePanes { column, row };
+inline constexpr std::pair<std::string_view, MoviePanes> kMoviePanes[] = {
+    {"column", MoviePanes::column},
+    {"row", MoviePanes::row},
 };
 
 struct SweepPlot {
@@ -47,6 +57,11 @@ struct SweepPlot {
     std::string caption;           // the author's words; the run list and the material are appended
     double t_min_s = 0, t_max_s = -1;  // overlay: time window (t_max < 0: whole run)
     double smooth_s = 0;               // overlay: centred running mean over this window (0: raw samples)
+    // movie: the panes' arrangement and sizes, the plot's width (column) or height (row), and the
+    // simulated instant of the still written beside the movie (< 0: its last frame).
+    MoviePanes panes = MoviePanes::column;
+    int pane_width_px = 640, pane_height_px = 360, plot_size_px = 0;  // 0: 560 wide or 300 tall
+    double still_at_s = -1;
 };
 
 struct Sweep {
@@ -60,6 +75,10 @@ struct Sweep {
     long long ensemble_seed = 0;    // the scene's ensemble.seed (members' seeds derive from it)
     std::vector<SweepPlot> plots;
     int jobs = 0;              // parallel runs; 0 = the number of cores
+    // With a movie plot: the instants every run's movie slows down around (the union of the
+    // runs' own), so that all runs take their frames on one clock.
+    bool movie = false;
+    std::vector<double> movie_clock_instants_s;
 };
 
 }  // namespace opendraw

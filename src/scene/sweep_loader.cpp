@@ -20,6 +20,7 @@
 #include "scene/yaml_documents.hpp"
 #include "scene/yaml_values.hpp"
 #include "scene/loader.hpp"
+#include "scene/movie_timing.hpp"
 
 namespace opendraw {
 namespace {
@@ -108,10 +109,25 @@ public:
         SweepPlot p;
         std::string kind;
         YAML::Node y_node;
-        map(node, key, {"kind", "name", "x", "y", "fit_quadratic", "fit_x_min", "quantity", "title", "caption", "t_min_s", "t_max_s", "smooth_s"},
+        std::string panes;
+        YAML::Node panes_node;
+        const auto pixels = [&](const YAML::Node& v, const std::string& k, int lo) {
+            const double px = number(v, k, lo);
+            if (px != std::floor(px) || px > 4096 || static_cast<long>(px) % 2 != 0)
+                fail(v, k, "must be an even whole number of pixels (H.264's chroma halves them); valid: " +
+                               std::to_string(lo) + " to 4096, even");
+            return static_cast<int>(px);
+        };
+        map(node, key, {"kind", "name", "x", "y", "fit_quadratic", "fit_x_min", "quantity", "title", "caption", "t_min_s", "t_max_s", "smooth_s",
+                        "panes", "pane_width_px", "pane_height_px", "plot_size_px", "still_at_s"},
             [&](const std::string& k, const YAML::Node& v) {
                 const std::string leaf = k.substr(k.rfind('.') + 1);
                 if (leaf == "kind") kind = scalar(v, k);
+                else if (leaf == "panes") panes = scalar(v, k), panes_node.reset(v);
+                else if (leaf == "pane_width_px") p.pane_width_px = pixels(v, k, 64);
+                else if (leaf == "pane_height_px") p.pane_height_px = pixels(v, k, 64);
+                else if (leaf == "plot_size_px") p.plot_size_px = pixels(v, k, 160);
+                else if (leaf == "still_at_s") p.still_at_s = number(v, k, 0);
                 else if (leaf == "name") p.name = scalar(v, k);
                 else if (leaf == "x") p.x = scalar(v, k);
                 else if (leaf == "y") y_node.reset(v), p.y = words(v, k);
@@ -143,6 +159,9 @@ public:
             if (std::find(keys_.begin(), keys_.end(), k) == keys_.end())
                 fail(node, key + "." + which, "'" + k + "' is not a swept key; valid: " + join(keys_, ", "));
         };
+        if (p.kind != SweepPlotKind::movie)
+            for (const char* movie_key : {"panes", "pane_width_px", "pane_height_px", "plot_size_px", "still_at_s"})
+                if (node[movie_key]) fail(node[movie_key], key + "." + movie_key, "belongs to a movie plot; valid: kind: movie");
         switch (p.kind) {
             case SweepPlotKind::overlay:
                 need_y(kOverlayColumns);
@@ -159,6 +178,23 @@ public:
                 if (std::find(std::begin(kQuantities), std::end(kQuantities), p.quantity) == std::end(kQuantities))
                     fail(node, key + ".quantity", "unknown or missing quantity '" + p.quantity + "'; valid: " + join(kQuantities, " | "));
                 break;
+            case SweepPlotKind::movie: {
+                if (!movie_clock_)
+                    fail(node, key + ".kind",
+                         "a movie plot takes every run's frames on one clock, the scene's outputs.movie, and " +
+                             (clock_problem_.empty() ? scene_file_ + " has none" : clock_problem_) +
+                             "; valid: a scene with outputs.movie, its fps, sim_seconds_per_video_second and start_s "
+                             "the same in every run");
+                need_y(kOverlayColumns);
+                if (p.y.size() != 1) fail(y_node, key + ".y", "a movie plots one column; valid: one of " + join(kOverlayColumns, ", "));
+                if (!panes.empty()) {
+                    const auto it = std::find_if(std::begin(kMoviePanes), std::end(kMoviePanes), [&](const auto& m) { return m.first == panes; });
+                    if (it == std::end(kMoviePanes))
+                        fail(panes_node, key + ".panes", "unknown arrangement '" + panes + "'; valid: " + join(names(kMoviePanes), " | "));
+                    p.panes = it->second;
+                }
+                break;
+            }
             case SweepPlotKind::map:
                 need_key(p.x, "x");
                 if (p.y.size() != 1) fail(node, key + ".y", "a map needs one second swept key; valid: " + join(keys_, ", "));
@@ -203,6 +239,7 @@ public:
         if (have_runs == have_grid) fail(root, "runs", "give exactly one of runs (a list) and grid (a map of lists)");
 
         std::vector<std::vector<std::pair<std::string, std::string>>> run_sets;
+        std::vector<double> clock_instants;  // the runs' movie slow-down instants
         std::vector<std::string> labels;
         std::vector<YAML::Node> run_nodes;
         if (have_grid) {
@@ -277,6 +314,15 @@ public:
             }
             if (scene.experiment != Experiment::open_draw)
                 fail(scene_node, "scene", "is not an open-draw scene; valid: sweeps run experiment open_draw");
+            // A movie plot's shared clock: every run's frames at the same instants.
+            const MovieOutput& movie = scene.outputs.movie;
+            if (i == 0) movie_clock_ = movie.enabled, first_movie_ = movie;
+            else if (movie.enabled != first_movie_.enabled || movie.fps != first_movie_.fps ||
+                     movie.sim_seconds_per_video_second != first_movie_.sim_seconds_per_video_second ||
+                     movie.start_s != first_movie_.start_s)
+                movie_clock_ = false, clock_problem_ = "run " + std::to_string(i) + " (" + r.label +
+                                                        ") has another outputs.movie fps, rate or start_s than run 0";
+            for (double t : slow_down_instants(scene)) clock_instants.push_back(t);
             // An ensemble runs each case ensemble.members times, member by member.
             const Ensemble& e = scene.ensemble;
             if (e.member >= 0)
@@ -306,6 +352,9 @@ public:
         }
         s.cells = static_cast<int>(run_sets.size());
 
+        std::sort(clock_instants.begin(), clock_instants.end());
+        clock_instants.erase(std::unique(clock_instants.begin(), clock_instants.end()), clock_instants.end());
+        scene_file_ = s.scene_path;
         keys_ = s.keys;
         if (have_plots) {
             if (!plots.IsSequence()) fail(plots, "plots", "must be a list of plots");
@@ -316,6 +365,8 @@ public:
                     fail(plots[i], "plots." + std::to_string(i) + ".name", "duplicate plot name; valid: one file stem per plot");
             }
         }
+        for (const SweepPlot& p : s.plots) s.movie = s.movie || p.kind == SweepPlotKind::movie;
+        if (s.movie) s.movie_clock_instants_s = clock_instants;
         if (s.jobs == 0) s.jobs = std::max(1u, std::thread::hardware_concurrency());
         return s;
     }
@@ -323,6 +374,10 @@ public:
 private:
     std::string file_;
     std::vector<std::string> keys_;
+    std::string scene_file_;
+    bool movie_clock_ = false;  // every run has outputs.movie with one fps, rate and start
+    std::string clock_problem_;
+    MovieOutput first_movie_;
 };
 
 }  // namespace
