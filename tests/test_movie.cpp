@@ -179,3 +179,47 @@ TEST(Movie, SlowDownGivesTheScheduledFrames) {
     EXPECT_GT(count, 41u);  // more frames than the 41 of the constant rate
     fs::remove_all(dir);
 }
+
+// A bent-time MP4: as many decoded frames as the schedule has instants, lasting frames / fps.
+TEST(Movie, SlowDownMp4HasTheMappingsFramesAndDuration) {
+    const fs::path dir = scratch_dir("slow_down_mp4");
+    write_text(dir / "m.yaml",
+               "name: slow\nweb: {viscosity_m2_per_s: 30}\ntime: {end_s: 0.04, sample_interval_s: 1.0e-3}\n"
+               "outputs:\n  movie:\n    fps: 10\n    sim_seconds_per_video_second: 0.01\n    width: 320\n    height: 180\n"
+               "    slow_down: {at_s: [0.02], sim_seconds_per_video_second: 0.001, width_s: 0.003}\n");
+    const CommandResult r = run_opendraw(dir, "run m.yaml --out out --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const long expected = static_cast<long>(movie_frame_times(load_scene((dir / "m.yaml").string()), kMaxMovieFrames).size());
+    const VideoInfo v = probe_video((dir / "out" / "movie.mp4").string());
+    EXPECT_EQ(v.frames, expected);
+    EXPECT_GT(v.frames, 41);  // more than the constant rate's 41
+    EXPECT_NEAR(v.duration_s, expected / 10.0, 1e-3);
+    fs::remove_all(dir);
+}
+
+// A caption is in exactly the decoded frames whose instants its interval covers: frame k (at
+// t = k ms) of a movie with the caption against the same movie without it, in the captions' band
+// at the top of the frame.
+TEST(Movie, CaptionIsInExactlyTheFramesOfItsInterval) {
+    const fs::path dir = scratch_dir("caption_frames");
+    std::string scene = scene_with("mp4");
+    scene.replace(scene.find(", format: mp4}"), 14, ", format: mp4, captions: [{from_s: 0.0065, to_s: 0.0125, text: \"In frames 7 to 12\"}]}");
+    write_text(dir / "m.yaml", scene);
+    ASSERT_EQ(run_opendraw(dir, "run m.yaml --out with --quiet").exit_code, 0);
+    ASSERT_EQ(run_opendraw(dir, "run m.yaml --out without --quiet --set outputs.movie.captions=[]").exit_code, 0);
+    for (long k = 0; k <= 20; ++k) {
+        const Image a = decode_frame_rgb((dir / "with" / "movie.mp4").string(), k);
+        const Image b = decode_frame_rgb((dir / "without" / "movie.mp4").string(), k);
+        ASSERT_EQ(a.width, b.width);
+        // Pixels of the top fifth that differ by more than a coding error (x264 at crf 20 moves a
+        // channel by a few levels; white text on the dark panel by over 100).
+        long differing = 0;
+        for (int y = 0; y < a.height / 5; ++y)
+            for (int x = 0; x < a.width; ++x)
+                for (int c = 0; c < 3; ++c) differing += std::abs(a.pixel(x, y)[c] - b.pixel(x, y)[c]) > 48;
+        const bool covered = k >= 7 && k <= 12;
+        if (covered) EXPECT_GT(differing, 100) << "frame " << k << " (t = " << k << " ms) lacks its caption";
+        else EXPECT_LT(differing, 10) << "frame " << k << " (t = " << k << " ms) shows a caption";
+    }
+    fs::remove_all(dir);
+}

@@ -148,7 +148,7 @@ Image shifted(const Image& img, int dx) {
 }  // namespace
 
 TEST(GoldenFrames, MatchWithinTheDiffTolerance) {
-    for (const char* name : {"steady_side", "perturbed_side", "perspective", "captioned_side", "zoom_inset_side"}) {
+    for (const char* name : {"steady_side", "perturbed_side", "perspective", "captioned_side", "zoom_inset_side", "arrows_side"}) {
         const double m = metric(render_case(name), golden(name));
         std::printf("%s: %.4f%% of pixels differ from tests/golden/%s.png\n", name, m, name);
         EXPECT_LE(m, kGoldenTolerancePercent) << name;
@@ -229,4 +229,14 @@ TEST(GoldenFrames, ComparisonMovieStillMatchesAndWrongOnesFail) {
     EXPECT_GT(other_time, kGoldenTolerancePercent);
     EXPECT_GT(other_column, kGoldenTolerancePercent);
     EXPECT_GT(not_ended, kGoldenTolerancePercent);
+}
+
+// The teaching arrows: a missing force pair (with its gauge) or missing speed arrows fail the golden.
+TEST(GoldenFrames, ArrowsMatchAndMissingArrowsFail) {
+    const Image good = golden("arrows_side");
+    const double no_forces = metric(render_case("arrows_side", "--set render.force_arrows=false"), good);
+    const double no_speeds = metric(render_case("arrows_side", "--set render.velocity_arrows=false"), good);
+    std::printf("force arrows and gauge missing %.3f%%, speed arrows missing %.3f%%\n", no_forces, no_speeds);
+    EXPECT_GT(no_forces, kGoldenTolerancePercent);
+    EXPECT_GT(no_speeds, kGoldenTolerancePercent);
 }

@@ -37,6 +37,8 @@ RenderSettings render_settings_for(const Scene& scene, int width, int height) {
     s.show_release_marker = r.release_marker;
     s.part_labels = r.labels;
     s.zoom_inset_m = r.zoom_inset_m;
+    s.force_arrows = r.force_arrows;
+    s.velocity_arrows = r.velocity_arrows;
     if (r.has_zoom_box) s.zoom_box = ViewBox{r.zoom_box_m[0], r.zoom_box_m[1], r.zoom_box_m[2], r.zoom_box_m[3]};
     s.title = scene.name;
     for (const Caption& c : scene.outputs.movie.captions) s.captions.push_back({c.from_s, c.to_s, c.text});

@@ -52,8 +52,9 @@ RenderGeometry geometry_of(const Scene& s) {
             s.web.width_m};
 }
 
-RenderSettings pane_settings(const Pane& p, const SweepPlot& plot) {
+RenderSettings pane_settings(const Pane& p, const SweepPlot& plot, bool first) {
     RenderSettings s = render_settings_for(p.scene, plot.pane_width_px, plot.pane_height_px);
+    if (!first) s.captions.clear();  // the scene's captions speak once, in the first pane
     s.title = p.run->label;
     if (p.run->member == 0) s.title += " (member 0)";  // an ensemble's case shows one member
     s.inset_plot = false;  // the movie's own plot shows every run
@@ -247,13 +248,13 @@ std::vector<fs::path> draw_sweep_movie(const Sweep& sweep, const SweepPlot& plot
                     Pane& p = panes[static_cast<std::size_t>(i)];
                     const int x0 = column ? 0 : i * pw, y0 = column ? i * ph : 0;
                     if (k < p.frames.size()) {
-                        if (!p.renderer) p.renderer = std::make_unique<Renderer>(geometry_of(p.scene), pane_settings(p, plot));
+                        if (!p.renderer) p.renderer = std::make_unique<Renderer>(geometry_of(p.scene), pane_settings(p, plot, i == 0));
                         const FrameInput in{&p.frames[k], nullptr, m.slow_down.active() ? movie_rate(m, instants, t) : 0.0};
                         blit(frame, p.renderer->render(in), x0, y0);
                         continue;
                     }
                     if (!p.last) {  // the run has ended: its last frame, saying so
-                        RenderSettings s = pane_settings(p, plot);
+                        RenderSettings s = pane_settings(p, plot, i == 0);
                         s.captions = {{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), ended_note(p)}};
                         p.renderer.reset();
                         p.last = Renderer(geometry_of(p.scene), s).render(FrameInput{&p.frames.back(), nullptr, 0.0});

@@ -18,6 +18,12 @@ void take_snapshot(const OpenDrawSystem& sys, double t, Snapshot& s) {
     s.nodes = n;
     s.x_m.assign(f.x, f.x + n);
     s.y_m.assign(f.y, f.y + n);
+    s.vx_m_per_s.assign(f.vx, f.vx + n);
+    s.vy_m_per_s.assign(f.vy, f.vy + n);
+    s.v1_m_per_s = m.v1_at(t);
+    s.v2_m_per_s = m.v2_at(t);
+    s.roll1_normal_force_N = sys.probe().roll1_normal_force_N;
+    s.roll1_adhesion_limit_N = sys.probe().roll1_threshold_N;
     s.arc_m.assign(n, 0.0);
     s.strain.assign(n - 1, 0.0);
     s.strain_rate_per_s.assign(n - 1, 0.0);

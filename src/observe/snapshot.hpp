@@ -22,11 +22,17 @@ struct Snapshot {
     double node0_polar_deg = 0;
     long releases = 0, attachments = 0;
     double roll1_angle_rad = 0, roll2_angle_rad = 0;  // roll rotation since t = 0 (roll 1 clockwise: negative)
+    std::vector<double> vx_m_per_s, vy_m_per_s;        // all nodes' velocities
+    double v1_m_per_s = 0, v2_m_per_s = 0;             // the rolls' surface speeds
+    // P14 at node 0: the normal force pulling it off roll 1 (with the centrifugal term) and its
+    // adhesion limit W_a' W; it releases when the first exceeds the second.
+    double roll1_normal_force_N = 0, roll1_adhesion_limit_N = 0;
     template <class Ar>
     void fields(Ar& ar) {
         ar(t_s), ar(nodes), ar(x_m), ar(y_m), ar(arc_m), ar(strain), ar(strain_rate_per_s), ar(curvature_per_m);
         ar(eps_T), ar(eps_max), ar(phi1_deg), ar(takeoff_deg), ar(web_length_m), ar(node0_polar_deg), ar(releases);
-        ar(attachments), ar(roll1_angle_rad), ar(roll2_angle_rad);
+        ar(attachments), ar(roll1_angle_rad), ar(roll2_angle_rad), ar(vx_m_per_s), ar(vy_m_per_s), ar(v1_m_per_s);
+        ar(v2_m_per_s), ar(roll1_normal_force_N), ar(roll1_adhesion_limit_N);
     }
 };
 

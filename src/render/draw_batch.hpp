@@ -29,6 +29,8 @@ inline const Color kAttach{1.0f, 0.69f, 0.0f};
 inline const Color kBreak{1.0f, 0.16f, 0.36f};
 inline const Color kPanel{0.0f, 0.0f, 0.0f, 0.55f};
 inline const Color kText{0.93f, 0.94f, 0.96f};
+inline const Color kPull{0.90f, 0.38f, 0.0f};   // a force pulling the web off roll 1 (Okabe-Ito vermillion-orange)
+inline const Color kHold{0.34f, 0.71f, 0.91f};  // the adhesion holding it (Okabe-Ito sky blue)
 
 // Triangles with a colour per vertex: (x, y, r, g, b, a).
 struct Batch2D {

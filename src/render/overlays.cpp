@@ -235,6 +235,97 @@ void zoom_inset_frame(OverlayCanvas& o) {
     o.font_small.layout(label, static_cast<float>(r.x0 + 5), static_cast<float>(r.y1 - 6), kTextRgba, o.small);
 }
 
+// An arrow in pixels from (x0, y0) to (x1, y1), its head a tenth of the frame's height at most.
+void arrow(Batch2D& b, double x0, double y0, double x1, double y1, double width, const Color& c) {
+    const double dx = x1 - x0, dy = y1 - y0, len = std::hypot(dx, dy);
+    if (len < 1e-6) return;
+    const double ux = dx / len, uy = dy / len, head = std::min(4.0 * width, 0.5 * len);
+    const double bx = x1 - head * ux, by = y1 - head * uy;
+    b.line(x0, y0, bx, by, width, c);
+    b.tri(x1, y1, bx - 0.6 * head * uy, by + 0.6 * head * ux, bx + 0.6 * head * uy, by - 0.6 * head * ux, c);
+}
+
+// Side view, P14 at node 0 as a tug of war, both arrows to one scale: the normal force pulling the
+// node off roll 1 (outwards, with the centrifugal term) against the adhesion limit W_a'W holding it
+// (inwards, a fixed 14 % of the frame's height). The node lets go when the pull outgrows the hold.
+void force_arrows(OverlayCanvas& o) {
+    const Snapshot& s = *o.in.web;
+    const double limit = s.roll1_adhesion_limit_N;
+    if (!(limit > 0) || !std::isfinite(limit)) return;
+    const double H = o.set.height, px_per_N = 0.14 * H / limit, w = std::max(2.0, 0.004 * H);
+    const double phi0 = s.node0_polar_deg * kPi / 180.0;
+    const auto [x, y] = o.to_px(s.x_m[0], s.y_m[0], 0.0);
+    const double nx = std::cos(phi0), ny = -std::sin(phi0);  // outward normal, pixel y down
+    const double pull = std::clamp(s.roll1_normal_force_N, -1.5 * limit, 1.5 * limit) * px_per_N;
+    arrow(o.lines, x, y, x - nx * 0.14 * H, y - ny * 0.14 * H, w, kHold);
+    arrow(o.lines, x, y, x + nx * pull, y + ny * pull, w, kPull);
+    const float hold_c[4] = {kHold.r, kHold.g, kHold.b, 1.0f}, pull_c[4] = {kPull.r, kPull.g, kPull.b, 1.0f};
+    const std::string hold_text = "adhesion limit Wa'W = " + fixed(limit, 1) + " N";
+    const std::string pull_text = "pull F_n = " + fixed(s.roll1_normal_force_N, 1) + " N";
+    const float gap = static_cast<float>(0.012 * H);
+    // Labels beyond the arrows' tips, on the side of the tip away from the node.
+    const auto place = [&](const std::string& t, double tx, double ty, double dirx, const float* c) {
+        const float lx = dirx < 0 ? static_cast<float>(tx) - o.font_small.measure(t) - gap : static_cast<float>(tx) + gap;
+        o.font_small.layout(t, lx, static_cast<float>(ty) + 0.35f * o.font_small.ascender(), c, o.small);
+    };
+    place(hold_text, x - nx * 0.14 * H, y - ny * 0.14 * H, -nx, hold_c);
+    place(pull_text, x + nx * std::max(pull, 0.02 * H), y + ny * std::max(pull, 0.02 * H), nx, pull_c);
+}
+
+// The gauge beside the HUD's bottom-left corner: how far node 0's pull has filled its adhesion
+// limit; at 100 % it releases.
+void release_gauge(OverlayCanvas& o) {
+    const Snapshot& s = *o.in.web;
+    const double limit = s.roll1_adhesion_limit_N;
+    if (!(limit > 0) || !std::isfinite(limit)) return;
+    const double W = o.set.width, H = o.set.height, pad = std::round(H * 0.03);
+    const double gw = std::round(W * 0.26), gh = std::round(H * 0.035);
+    const double x0 = pad, y1 = H - pad - o.font_small.line_height() * 2.2, y0 = y1 - gh;
+    const double fill = std::clamp(s.roll1_normal_force_N / limit, 0.0, 1.0);
+    o.lines.rect(x0 - 4, y0 - o.font_small.line_height() - 8, x0 + gw + 4, H - pad + 4, kPanel);
+    o.lines.rect(x0, y0, x0 + gw, y1, kRollInner);
+    o.lines.rect(x0, y0, x0 + fill * gw, y1, kPull);
+    o.lines.line(x0 + gw, y0 - 4, x0 + gw, y1 + 4, 2.0, kHold);
+    const std::string head = "node 0: pull / adhesion limit = " + fixed(100 * s.roll1_normal_force_N / limit, 0) + " %";
+    o.font_small.layout(head, static_cast<float>(x0), static_cast<float>(y0 - 6), kTextRgba, o.small);
+    o.font_small.layout("it lets go at 100 % (P14)", static_cast<float>(x0), static_cast<float>(y1 + o.font_small.line_height()),
+                        kTextRgba, o.small);
+}
+
+// Side view: arrows at eight free nodes of their speed above roll 1's surface speed v1, to one
+// scale (v2 - v1 is 80 % of the arrows' spacing along the web, so that they do not overlap), beside
+// the web: the draw accelerates the web from v1 to v2 along the span, and that stretches it.
+void velocity_arrows(OverlayCanvas& o) {
+    const Snapshot& s = *o.in.web;
+    const double dv_draw = s.v2_m_per_s - s.v1_m_per_s;
+    if (!(dv_draw > 0) || s.nodes < 3) return;
+    constexpr int kArrows = 8;
+    const double H = o.set.height, w = std::max(1.5, 0.003 * H), side = 0.025 * H;
+    const double spacing_px = s.web_length_m / o.metres_per_px / kArrows, px_per_mps = 0.8 * spacing_px / dv_draw;
+    for (int a = 0; a < kArrows; ++a) {
+        // The node nearest the middle of the a-th eighth of the web's length.
+        const double target = (a + 0.5) / kArrows * s.web_length_m;
+        int i = 1;
+        for (int j = 1; j + 1 < s.nodes; ++j)
+            if (std::abs(s.arc_m[j] - target) < std::abs(s.arc_m[i] - target)) i = j;
+        const double vx = s.vx_m_per_s[i], vy = s.vy_m_per_s[i], speed = std::hypot(vx, vy);
+        if (!(speed > 0)) continue;
+        const double ux = vx / speed, uy = -vy / speed;  // pixel y down
+        const auto [x, y] = o.to_px(s.x_m[i], s.y_m[i], 0.0);
+        // Beside the web, on its left as it travels.
+        const double bx = x + side * uy, by = y - side * ux, len = (speed - s.v1_m_per_s) * px_per_mps;
+        arrow(o.lines, bx, by, bx + ux * len, by + uy * len, w, kHold);
+    }
+    const std::string legend =
+        "arrows: speed above roll 1's v1; v2 - v1 = " + fixed(dv_draw, 2) + " m/s is " + fixed(0.8 * spacing_px, 0) + " px";
+    const double pad = std::round(H * 0.03);
+    const float lw = o.font_small.measure(legend);
+    const float x = static_cast<float>(std::round(0.5 * (o.set.width - lw))), y = static_cast<float>(H - pad);
+    o.lines.rect(x - 6, y - o.font_small.ascender() - 6, x + lw + 6, y + 6, kPanel);
+    const float c[4] = {kHold.r, kHold.g, kHold.b, 1.0f};
+    o.font_small.layout(legend, x, y, c, o.small);
+}
+
 bool always(const OverlayCanvas&) { return true; }
 
 }  // namespace
@@ -252,13 +343,18 @@ const std::vector<Overlay>& overlays() {
     static const std::vector<Overlay> list = {
         {"phi1_label", true, false, always, phi1_label},
         {"attach_label", true, false, always, attach_label},
-        {"release_label", true, false, [](const OverlayCanvas& o) { return o.set.show_release_marker; }, release_label},
+        // The force arrows' labels take the release label's place beside the ring.
+        {"release_label", true, false, [](const OverlayCanvas& o) { return o.set.show_release_marker && !o.set.force_arrows; },
+         release_label},
         {"colour_bar", true, true, always, colour_bar},
         {"hud", true, true, always, hud},
         {"part_labels", false, true, [](const OverlayCanvas& o) { return o.set.part_labels; }, part_labels},
         {"cutaway_note", false, true, always, cutaway_note},
         {"inset_plot", true, true,
          [](const OverlayCanvas& o) { return o.set.inset_plot && o.in.eps_T_history != nullptr; }, inset_plot},
+        {"force_arrows", true, false, [](const OverlayCanvas& o) { return o.set.force_arrows; }, force_arrows},
+        {"release_gauge", true, false, [](const OverlayCanvas& o) { return o.set.force_arrows; }, release_gauge},
+        {"velocity_arrows", true, false, [](const OverlayCanvas& o) { return o.set.velocity_arrows; }, velocity_arrows},
         {"zoom_inset_frame", true, false, [](const OverlayCanvas& o) { return o.set.zoom_inset_m > 0; }, zoom_inset_frame},
         {"captions", true, true, [](const OverlayCanvas& o) { return !active_captions(o).empty(); }, captions},
     };

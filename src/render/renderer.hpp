@@ -43,6 +43,8 @@ struct RenderSettings {
     bool part_labels = false;  // names of the parts (rolls, release, attach, free web): teaching pictures
     std::optional<ViewBox> zoom_box;  // world box to show instead of the automatic framing
     double zoom_inset_m = 0;          // side view: a picture in picture this wide (m) around the release point; 0: none
+    bool force_arrows = false;        // side view: P14 at node 0 as two arrows and a gauge
+    bool velocity_arrows = false;     // side view: the free nodes' speed above v1 as arrows
     std::string title;
     std::vector<TimedCaption> captions;
 };

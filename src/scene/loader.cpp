@@ -719,6 +719,8 @@ void Loader::read_render(const Field& section) {
              std::copy(v.begin(), v.end(), r.zoom_box_m);
          }, {"show this box instead of the automatic framing", "list", "m", "automatic", "[x0, y0, x1, y1] with x0 < x1, y0 < y1"}},
         {"zoom_inset_m", store(r.zoom_inset_m, at_least(0, "m")), {"side view: a picture in picture this wide around the release point (0: none)"}},
+        {"force_arrows", store(r.force_arrows), {"side view: node 0's normal force against its adhesion limit W_a'W (P14), as arrows to one scale, and a gauge filling to the release"}},
+        {"velocity_arrows", store(r.velocity_arrows), {"side view: arrows of the free nodes' speed above roll 1's surface speed, to one scale"}},
     });
 }
 
@@ -980,6 +982,10 @@ void Loader::check_relations() {
              "leaves the view " + std::to_string(movie.width - movie.layout.panel_width_px) + " of the movie's " +
                  std::to_string(movie.width) + " pixels; valid: at most " + std::to_string(movie.width - 160) +
                  " (the view keeps at least 160)");
+    for (const auto& [on, key] : {std::pair{scene_.render.force_arrows, "render.force_arrows"},
+                                  std::pair{scene_.render.velocity_arrows, "render.velocity_arrows"}})
+        if (on && scene_.render.view != ViewKind::side)
+            fail(where_of(key), key, "applies to render.view: side only, and this scene's view is 3d; valid: false, or render.view: side");
     if (scene_.render.zoom_inset_m > 0 && scene_.render.view != ViewKind::side)
         fail(where_of("render.zoom_inset_m"), "render.zoom_inset_m",
              "applies to render.view: side only, and this scene's view is 3d; valid: 0, or render.view: side");

@@ -182,6 +182,8 @@ struct RenderOptions {
     double zoom_box_m[4] = {0, 0, 0, 0};  // x0, y0, x1, y1
     int msaa_samples = 4;
     double zoom_inset_m = 0.0;  // side view: picture-in-picture width around the release point; 0: none
+    bool force_arrows = false;     // side view: node 0's normal force against its adhesion limit, and a gauge
+    bool velocity_arrows = false;  // side view: the free nodes' speed above roll 1's surface speed
 };
 
 // Formation noise of the entering web (P20): each chosen quantity q(s) = q0 (1 + cv z(s)), z an
