@@ -1,4 +1,4 @@
-# Teaching demo: the 3D cutaway in slow motion through two release cycles (a0/v1 = 0.32 ms each at
+# Teaching demo: the 3D section (see-through rolls) in slow motion through two release cycles (a0/v1 = 0.32 ms each at
 # N = 40 and 1400 m/min): 0.7 ms of the draw become 10 s of video, with the parts named.
 #   opendraw run scenes/teaching_demo.yaml      -> renders/teaching_demo/movie.mp4 (+ snapshot)
 # Material: the calibration of every figure scene (docs/figures.md, "Calibration").

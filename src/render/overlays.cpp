@@ -153,11 +153,11 @@ void part_labels(OverlayCanvas& o) {
     label("free web: the open draw, stretched ~3 %", s.x_m[mid], s.y_m[mid], half_w, 1.6f * h, 0.2f * h);
 }
 
-// 3D view: how much of the web's width the cutaway shows.
-void cutaway_note(OverlayCanvas& o) {
+// 3D view: how much of the web's width the section shows, and that the rolls are see-through.
+void section_note(OverlayCanvas& o) {
     const RenderSettings& set = o.set;
-    const std::string note =
-        "3D cutaway: " + fixed(2 * o.half_width_m, 2) + " m of the " + fixed(o.geo.width_m, 1) + " m web width";
+    const std::string note = "3D section: " + fixed(2 * o.half_width_m, 2) + " m of the " + fixed(o.geo.width_m, 1) +
+                             " m web width, rolls drawn see-through";
     o.font_small.layout(note, static_cast<float>(set.width - o.font_small.measure(note) - 0.03 * set.height),
                         static_cast<float>(set.height - 0.03 * set.height), kTextRgba, o.small);
 }
@@ -349,7 +349,7 @@ const std::vector<Overlay>& overlays() {
         {"colour_bar", true, true, always, colour_bar},
         {"hud", true, true, always, hud},
         {"part_labels", false, true, [](const OverlayCanvas& o) { return o.set.part_labels; }, part_labels},
-        {"cutaway_note", false, true, always, cutaway_note},
+        {"section_note", false, true, always, section_note},
         {"inset_plot", true, true,
          [](const OverlayCanvas& o) { return o.set.inset_plot && o.in.eps_T_history != nullptr; }, inset_plot},
         {"force_arrows", true, false, [](const OverlayCanvas& o) { return o.set.force_arrows; }, force_arrows},

@@ -29,7 +29,7 @@ struct OverlayCanvas {
     // World point (m) to pixel (x right, y down); the side view ignores z.
     std::function<std::pair<float, float>(double x, double y, double z)> to_px;
     double metres_per_px = 0;  // side view: the world's scale
-    float half_width_m = 0;    // 3D view: half the width of web shown in the cutaway
+    float half_width_m = 0;    // 3D view: half the width of web shown in the section
     Batch2D lines;
     std::vector<GlyphQuadVertex> text, small, title;
 };

@@ -328,48 +328,64 @@ struct Renderer::Impl {
         overlay(c);
     }
 
-    // Teaching view: a section of the web's width as a sheet between two cylinders.
+    // Teaching view: a section of the web's width as a sheet between two translucent cylinders,
+    // seen from above the nip and to one side, so that the free span between the rolls, its width
+    // and its strain colours show through them.
     void perspective_view(const FrameInput& in) {
         const Snapshot& s = *in.web;
         const ViewBox box = view_box(s);
         const float cx = static_cast<float>(0.5 * (box.x0 + box.x1)), cy = static_cast<float>(0.5 * (box.y0 + box.y1));
         const float span = static_cast<float>(box.height());
-        const float half_w = std::min(static_cast<float>(0.5 * geo.width_m), 0.5f * span);
+        // Three times the free span's framing across: wide enough to read as a sheet.
+        const float half_w = std::min(static_cast<float>(0.5 * geo.width_m), 1.5f * span);
         const glm::mat4 proj = glm::perspective(glm::radians(30.0f), static_cast<float>(set.width) / set.height, 0.05f, 50.0f);
-        const glm::vec3 eye = glm::vec3(cx, cy, 0.0f) + 2.2f * (span + half_w) * glm::normalize(glm::vec3(0.85f, 0.3f, 1.0f));
+        const glm::vec3 eye = glm::vec3(cx, cy, 0.0f) + 2.4f * (span + half_w) * glm::normalize(glm::vec3(0.35f, 0.3f, 1.0f));
         const glm::mat4 view = glm::lookAt(eye, glm::vec3(cx, cy, 0.0f), glm::vec3(0, 1, 0));
-        Batch3D b;
-        // Cutaway at mid-width: the rolls fill the back half (z < 0) and end in a cross-section at
-        // z = 0, so the front half of the sheet, which the rolls would hide, stays in view.
+        // The sheet, opaque, lifted off the roll surfaces by a hair where it touches them.
+        Batch3D sheet;
+        for (int j = 0; j + 1 < s.nodes; ++j) {
+            const glm::vec3 a(s.x_m[j], s.y_m[j], 0), c2(s.x_m[j + 1], s.y_m[j + 1], 0);
+            const glm::vec3 d = c2 - a;
+            const glm::vec3 n = glm::normalize(glm::vec3(-d.y, d.x, 0));
+            const glm::vec3 lift = n * (0.002f * span), z(0, 0, half_w);
+            sheet.quad(a + lift - z, c2 + lift - z, c2 + lift + z, a + lift + z, n, n, n, n, strain_color(s.strain[j]));
+        }
+        // The rolls over the same width, translucent: the faces turned away from the eye first,
+        // then those towards it, so that the blend needs no finer sort.
+        Batch3D back, front;
         auto cylinder = [&](float ccx, float r, double angle) {
             const int seg = 720;
-            const Color cap{0.50f, 0.53f, 0.58f};
+            const glm::vec3 z(0, 0, half_w);
             for (int i = 0; i < seg; ++i) {
                 const float a0 = 2 * kPi * i / seg, a1 = 2 * kPi * (i + 1) / seg;
                 const glm::vec3 n0(std::cos(a0), std::sin(a0), 0), n1(std::cos(a1), std::sin(a1), 0);
                 const glm::vec3 p0(ccx + r * n0.x, r * n0.y, 0), p1(ccx + r * n1.x, r * n1.y, 0);
-                const glm::vec3 z(0, 0, half_w);
                 // Stripes turning with the roll make its rotation visible.
                 const double rel = std::fmod(std::fmod(0.5 * (a0 + a1) - angle, 2 * kPi) + 2 * kPi, 2 * kPi);
                 const bool stripe = std::fmod(rel, 2 * kPi / 24) < 2 * kPi / 24 * 0.18;
-                const Color col = stripe ? Color{0.30f, 0.32f, 0.36f} : Color{0.62f, 0.66f, 0.72f};
-                b.quad(p0 - z, p1 - z, p1, p0, n0, n1, n1, n0, col);
-                const glm::vec3 c(ccx, 0, 0), nz(0, 0, 1);
-                b.vertex(c, nz, cap), b.vertex(p0, nz, cap), b.vertex(p1, nz, cap);
+                const Color col = stripe ? Color{0.30f, 0.32f, 0.36f, 0.30f} : Color{0.62f, 0.66f, 0.72f, 0.16f};
+                const glm::vec3 mid = 0.5f * (p0 + p1);
+                Batch3D& side = glm::dot(0.5f * (n0 + n1), eye - mid) > 0 ? front : back;
+                side.quad(p0 - z, p1 - z, p1 + z, p0 + z, n0, n1, n1, n0, col);
+                // The end faces, fainter, with a rim line that outlines the roll.
+                const Color cap{0.50f, 0.53f, 0.58f, 0.10f}, rim{0.80f, 0.83f, 0.88f, 0.9f};
+                for (const float zs : {-1.0f, 1.0f}) {
+                    const glm::vec3 c(ccx, 0, zs * half_w), nz(0, 0, zs), dz = zs * z;
+                    Batch3D& end = zs * (eye.z - dz.z) > 0 ? front : back;
+                    end.vertex(c, nz, cap), end.vertex(p0 + dz, nz, cap), end.vertex(p1 + dz, nz, cap);
+                    const glm::vec3 in0 = p0 + dz - 0.006f * r * n0, in1 = p1 + dz - 0.006f * r * n1;
+                    end.quad(in0, in1, p1 + dz, p0 + dz, nz, nz, nz, nz, rim);
+                }
             }
         };
         cylinder(0.0f, static_cast<float>(geo.r1), s.roll1_angle_rad);
         cylinder(static_cast<float>(geo.L), static_cast<float>(geo.r2), s.roll2_angle_rad);
-        for (int j = 0; j + 1 < s.nodes; ++j) {
-            const glm::vec3 a(s.x_m[j], s.y_m[j], 0), c2(s.x_m[j + 1], s.y_m[j + 1], 0);
-            const glm::vec3 d = c2 - a;
-            // Lifted off the roll surfaces by a hair so the sheet is not hidden where it touches them.
-            const glm::vec3 n = glm::normalize(glm::vec3(-d.y, d.x, 0));
-            const glm::vec3 lift = n * (0.002f * span), z(0, 0, half_w);
-            b.quad(a + lift - z, c2 + lift - z, c2 + lift + z, a + lift + z, n, n, n, n, strain_color(s.strain[j]));
-        }
         glEnable(GL_DEPTH_TEST);
-        draw3d(b, proj * view);
+        draw3d(sheet, proj * view);
+        glDepthMask(GL_FALSE);
+        draw3d(back, proj * view);
+        draw3d(front, proj * view);
+        glDepthMask(GL_TRUE);
         glDisable(GL_DEPTH_TEST);
         OverlayCanvas c = canvas(in);
         c.half_width_m = half_w;

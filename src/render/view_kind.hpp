@@ -6,7 +6,7 @@ namespace opendraw {
 
 enum class ViewKind {
     side,     // the machine's side view, to scale
-    three_d,  // the 3D cutaway in perspective
+    three_d,  // a section of the width in perspective, the rolls see-through
 };
 
 }  // namespace opendraw

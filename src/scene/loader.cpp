@@ -694,7 +694,7 @@ void Loader::read_caption(const Field& item) {
 void Loader::read_render(const Field& section) {
     RenderOptions& r = scene_.render;
     read_map(section, {
-        {"view", store(r.view, kViews), {"side (the machine\'s side view) or 3d (a cutaway in perspective)"}},
+        {"view", store(r.view, kViews), {"side (the machine\'s side view) or 3d (a section of the width in perspective, the rolls see-through)"}},
         {"colormap", [&](const Field& f) { r.colormap = std::string(choice(f, kColormaps)); }, {"the strain colour scale", "choice", "", "viridis", "viridis | magma | inferno | plasma, each also with _r"}},
         {"strain_min", store(r.strain_min, finite("")), {"the strain at the bottom of the colour scale"}},
         {"strain_max", store(r.strain_max, finite("")), {"the strain at the top of the colour scale", "", "", "the break strain"}},

@@ -1,4 +1,4 @@
-# Golden frame: the 3D cutaway view of the sheet between the rolls.
+# Golden frame: the 3D section of the sheet between the see-through rolls.
 name: golden_perspective
 web: {viscosity_m2_per_s: 30}
 time: {end_s: 0.06, sample_interval_s: 1.0e-3}
