@@ -14,6 +14,8 @@ time:
   end_s: 20.0
   sample_interval_s: 1.0e-3
   stop_at_break: false
+numerics:
+  rtol: 1.0e-4  # as the figure sweeps: window means of eps_T within 1e-5 (docs/integrators.md)
 verdict:
   runaway_web_length_m: 1.5  # as the figure sweeps (docs/ensembles.md)
 render:
