@@ -223,3 +223,26 @@ TEST(Movie, CaptionIsInExactlyTheFramesOfItsInterval) {
     }
     fs::remove_all(dir);
 }
+
+// The same scene gives the same files on a rerun: the MP4's bytes and every PNG frame's, with the
+// plot panels, a caption, a zoom inset, the arrows and a bent clock all on.
+TEST(Movie, RerunGivesTheSameMovieAndFramesByteForByte) {
+    const fs::path dir = scratch_dir("movie_rerun");
+    write_text(dir / "m.yaml",
+               "name: rerun\nweb: {viscosity_m2_per_s: 30}\ntime: {end_s: 0.03, sample_interval_s: 1.0e-3}\n"
+               "render: {zoom_inset_m: 0.03, force_arrows: true, velocity_arrows: true, inset_plot: false}\n"
+               "outputs:\n  movie:\n    fps: 10\n    sim_seconds_per_video_second: 0.01\n    width: 480\n    height: 270\n"
+               "    format: both\n    layout: {panels: [eps_T, phi1_deg], panel_width_px: 200}\n"
+               "    captions: [{from_s: 0.01, to_s: 0.02, text: \"A caption\"}]\n"
+               "    slow_down: {at_s: [0.015], sim_seconds_per_video_second: 0.002, width_s: 0.003}\n");
+    ASSERT_EQ(run_opendraw(dir, "run m.yaml --out a --quiet").exit_code, 0);
+    ASSERT_EQ(run_opendraw(dir, "run m.yaml --out b --quiet").exit_code, 0);
+    EXPECT_EQ(read_text(dir / "a" / "movie.mp4"), read_text(dir / "b" / "movie.mp4"));
+    std::size_t frames = 0;
+    for (const auto& e : fs::directory_iterator(dir / "a" / "frames")) {
+        ++frames;
+        EXPECT_EQ(read_text(e.path()), read_text(dir / "b" / "frames" / e.path().filename())) << e.path().filename();
+    }
+    EXPECT_GT(frames, 31u);  // the slowed clock's frames, more than the constant rate's 31
+    fs::remove_all(dir);
+}
