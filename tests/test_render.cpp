@@ -87,26 +87,24 @@ TEST(Phi1Arc, RunsFromTheLineOfCentresToTheReleaseAngleAtItsRadius) {
 
 namespace {
 
-// Renders a golden case through the product's own path (opendraw run ... snapshot), with overrides.
-Image render_case(const std::string& name, const std::string& extra = "") {
+// Renders a golden case through the product's own path (opendraw run), with overrides, and reads
+// the picture its golden is: `picture` in the output folder.
+Image run_golden_case(const std::string& name, const std::string& extra, const std::string& picture) {
     const fs::path out = scratch_dir("golden_" + name);
     const CommandResult r =
         run_opendraw(OPENDRAW_SOURCE_DIR, "run tests/golden/" + name + ".yaml --quiet --out " + out.string() + " " + extra);
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    const Image img = read_png(out / "snapshot_0.06.png");
+    const Image img = read_png(out / picture);
     fs::remove_all(out);
     return img;
 }
 
-// A movie golden case: its frame 7 (tests/golden/regenerate.sh).
+// A snapshot golden case: its snapshot at 0.06 s; a movie's: its frame 7 (tests/golden/regenerate.sh).
+Image render_case(const std::string& name, const std::string& extra = "") {
+    return run_golden_case(name, extra, "snapshot_0.06.png");
+}
 Image render_movie_case(const std::string& name, const std::string& extra = "") {
-    const fs::path out = scratch_dir("golden_" + name);
-    const CommandResult r =
-        run_opendraw(OPENDRAW_SOURCE_DIR, "run tests/golden/" + name + ".yaml --quiet --out " + out.string() + " " + extra);
-    EXPECT_EQ(r.exit_code, 0) << r.output;
-    const Image img = read_png(out / "frames/frame_00007.png");
-    fs::remove_all(out);
-    return img;
+    return run_golden_case(name, extra, "frames/frame_00007.png");
 }
 
 // The golden comparison movie's still (tests/golden/comparison.sweep.yaml), its sweep file edited

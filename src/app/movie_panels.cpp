@@ -9,22 +9,13 @@
 
 #include "app/quantity_axis.hpp"
 #include "plot/plot.hpp"
+#include "scene/enum_names.hpp"
 
 namespace opendraw {
 
 namespace {
 
-const char* column_name(PanelQuantity q) {
-    switch (q) {
-        case PanelQuantity::eps_T: return "eps_T";
-        case PanelQuantity::eps_max: return "eps_max";
-        case PanelQuantity::phi1_deg: return "phi1_deg";
-        case PanelQuantity::takeoff_deg: return "takeoff_deg";
-        case PanelQuantity::web_length_m: return "web_length_m";
-        case PanelQuantity::nodes: return "nodes";
-    }
-    return "";
-}
+std::string column_name(PanelQuantity q) { return std::string(name_of(kPanelQuantityNames, q)); }
 
 // "E x0.85", or for the draw and the speed the value itself ("draw 3.5 %").
 std::string perturbation_label(const Perturbation& p, const Scene& scene) {

@@ -6,6 +6,7 @@
 
 #include "model/formation_noise.hpp"
 #include "observe/atomic_file.hpp"
+#include "scene/enum_names.hpp"
 
 namespace opendraw {
 
@@ -41,17 +42,7 @@ private:
 
 }  // namespace
 
-std::string integrator_name(IntegratorKind kind) {
-    switch (kind) {
-        case IntegratorKind::richardson_euler: return "richardson_euler";
-        case IntegratorKind::seulex: return "seulex";
-        case IntegratorKind::gbs: return "gbs";
-        case IntegratorKind::rkc: return "rkc";
-        case IntegratorKind::dop853: return "dop853";
-        case IntegratorKind::rodas: return "rodas";
-    }
-    return "unknown";
-}
+std::string integrator_name(IntegratorKind kind) { return std::string(name_of(kIntegratorNames, kind)); }
 
 std::string open_draw_summary_json(const Scene& scene, const RunResult& r) {
     const Snapshot& f = r.final_state;
@@ -76,7 +67,7 @@ std::string open_draw_summary_json(const Scene& scene, const RunResult& r) {
     else j.null("runaway_time_s");
     if (r.stopped_at_verdict) j.boolean("stopped_at_verdict", true);
     if (scene.verdict.startup_s > 0) j.number("break_test_from_s", scene.verdict.startup_s);
-    j.text("take_up", scene.boundary.take_up == TakeUp::last_node ? "last_node" : "any_node");
+    j.text("take_up", std::string(name_of(kTakeUpNames, scene.boundary.take_up)));
     const Ensemble& e = scene.ensemble;
     if (e.members > 1 || e.member >= 0 || e.formation.active() || e.initial_jitter > 0) {
         j.integer("member", std::max(0, e.member));

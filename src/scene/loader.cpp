@@ -2,6 +2,7 @@
 // keys of one map, so unknown-key messages and the parsing can never disagree.
 #include "scene/loader.hpp"
 
+#include "scene/enum_names.hpp"
 #include "scene/input_file.hpp"
 #include "scene/key_words.hpp"
 #include "scene/movie_timing.hpp"
@@ -53,18 +54,11 @@ constexpr int kMaxExtrapolations = 10;
 
 constexpr std::pair<std::string_view, Experiment> kExperiments[] = {
     {"open_draw", Experiment::open_draw}, {"buckling", Experiment::buckling}};
-constexpr std::pair<std::string_view, IntegratorKind> kIntegrators[] = {
-    {"richardson_euler", IntegratorKind::richardson_euler}, {"seulex", IntegratorKind::seulex}, {"gbs", IntegratorKind::gbs},
-    {"rkc", IntegratorKind::rkc}, {"dop853", IntegratorKind::dop853}, {"rodas", IntegratorKind::rodas}};
-std::string integrator_key(IntegratorKind kind) {
-    for (const auto& [key, value] : kIntegrators)
-        if (value == kind) return std::string(key);
-    return "unknown";
-}
+constexpr const auto& kIntegrators = kIntegratorNames;
+std::string integrator_key(IntegratorKind kind) { return std::string(name_of(kIntegratorNames, kind)); }
 constexpr std::pair<std::string_view, RampShape> kShapes[] = {
     {"step", RampShape::step}, {"linear", RampShape::linear}, {"exponential", RampShape::exponential}};
-constexpr std::pair<std::string_view, TakeUp> kTakeUps[] = {{"any_node", TakeUp::any_node},
-                                                           {"last_node", TakeUp::last_node}};
+constexpr const auto& kTakeUps = kTakeUpNames;
 enum class NoisyQuantity { grammage, youngs_modulus, roll1_adhesion };
 constexpr std::pair<std::string_view, NoisyQuantity> kNoisyQuantities[] = {
     {"grammage", NoisyQuantity::grammage},
@@ -73,10 +67,7 @@ constexpr std::pair<std::string_view, NoisyQuantity> kNoisyQuantities[] = {
 constexpr int kMaxMembers = 100000;
 constexpr std::pair<std::string_view, MovieFormat> kMovieFormats[] = {
     {"mp4", MovieFormat::mp4}, {"png", MovieFormat::png}, {"both", MovieFormat::both}};
-constexpr std::pair<std::string_view, PanelQuantity> kPanelQuantities[] = {
-    {"eps_T", PanelQuantity::eps_T},           {"eps_max", PanelQuantity::eps_max},
-    {"phi1_deg", PanelQuantity::phi1_deg},     {"takeoff_deg", PanelQuantity::takeoff_deg},
-    {"web_length_m", PanelQuantity::web_length_m}, {"nodes", PanelQuantity::nodes}};
+constexpr const auto& kPanelQuantities = kPanelQuantityNames;
 constexpr std::pair<std::string_view, ViewKind> kViews[] = {{"side", ViewKind::side}, {"3d", ViewKind::three_d}};
 constexpr std::pair<std::string_view, std::string_view> kColormaps[] = {
     {"viridis", "viridis"}, {"magma", "magma"}, {"inferno", "inferno"}, {"plasma", "plasma"},
