@@ -246,3 +246,31 @@ TEST(Movie, RerunGivesTheSameMovieAndFramesByteForByte) {
     EXPECT_GT(frames, 31u);  // the slowed clock's frames, more than the constant rate's 31
     fs::remove_all(dir);
 }
+
+// slow_down.at_break: a first pass without pictures finds the break (here the start-up's at
+// 2500 m/min, about 7 ms in); the movie slows down around it, frame for frame as a slow-down at
+// that instant would.
+TEST(Movie, SlowDownAtTheBreakFoundByAFirstPass) {
+    const fs::path dir = scratch_dir("slow_down_break");
+    write_text(dir / "m.yaml",
+               "name: brk\nmachine: {speed_m_per_min: 2500}\nnumerics: {nodes: 40}\n"
+               "time: {end_s: 0.03, sample_interval_s: 1.0e-4, stop_at_break: false}\n"
+               "outputs:\n  movie:\n    fps: 10\n    sim_seconds_per_video_second: 0.01\n    width: 320\n    height: 180\n"
+               "    format: png\n    slow_down: {at_break: true, sim_seconds_per_video_second: 0.001, width_s: 0.002}\n");
+    const CommandResult r = run_opendraw(dir, "run m.yaml --out out");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string said = "the movie slows down around the break at t = ";
+    const std::size_t at = r.output.find(said);
+    ASSERT_NE(at, std::string::npos) << r.output;
+    const double t_break = std::stod(r.output.substr(at + said.size()));
+    EXPECT_GT(t_break, 0.003);
+    EXPECT_LT(t_break, 0.02);
+    Scene expected = load_scene((dir / "m.yaml").string());
+    expected.outputs.movie.slow_down.at_break = false;
+    expected.outputs.movie.slow_down.at_s = {t_break};
+    std::size_t count = 0;
+    for (const auto& e : fs::directory_iterator(dir / "out" / "frames")) count += e.path().extension() == ".png";
+    EXPECT_EQ(count, movie_frame_times(expected, kMaxMovieFrames).size());
+    EXPECT_GT(count, 31u);  // the constant rate's 31 frames and the slowed ones around the break
+    fs::remove_all(dir);
+}

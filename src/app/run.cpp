@@ -112,8 +112,42 @@ const char* checkpoint_signal_name() { return signal_name(g_checkpoint); }
 
 int interrupted_exit_code() { return 128 + (g_interrupted ? static_cast<int>(g_interrupted) : SIGINT); }
 
-SceneRun run_open_draw(const Scene& scene, const fs::path& dir, const SceneRunOptions& run_opts) {
+namespace {
+
+// outputs.movie.slow_down.at_break: the break's time comes from a first pass of the same scene
+// without pictures, which stops there; the movie then slows down around it. The pictured run
+// lands on its frames' instants, so its steps differ from the first pass's at the rounding level
+// and its break may come microseconds apart (or, at a threshold, not at all): the slow-down,
+// width_s wide, is placed where the first pass broke.
+Scene with_break_instant(const Scene& scene, bool quiet) {
+    Scene first = scene;
+    first.time.stop_at_break = true;
+    first.outputs.movie.enabled = false;
+    first.outputs.snapshot_times_s.clear();
+    RunOptions o;
+    o.images = false;
+    o.progress = false;
+    o.cancel = &g_interrupted;
+    if (!quiet) std::fprintf(stdout, "%s: finding the break for the movie's slow-down (a first pass without pictures)\n", scene.name.c_str());
+    const RunResult r = simulate(first, {}, o);
+    Scene out = scene;
+    if (r.break_time_s >= 0) {
+        out.outputs.movie.slow_down.at_s.push_back(r.break_time_s);
+        std::sort(out.outputs.movie.slow_down.at_s.begin(), out.outputs.movie.slow_down.at_s.end());
+    }
+    if (!quiet)
+        std::fprintf(stdout, "%s: %s\n", scene.name.c_str(),
+                     r.break_time_s >= 0 ? ("the movie slows down around the break at t = " + format_number(r.break_time_s) + " s").c_str()
+                                         : "no break in the first pass: the movie does not slow down for one");
+    return out;
+}
+
+}  // namespace
+
+SceneRun run_open_draw(const Scene& given_scene, const fs::path& dir, const SceneRunOptions& run_opts) {
     const bool quiet = run_opts.quiet, render = run_opts.render;
+    const bool break_pass = render && given_scene.outputs.movie.enabled && given_scene.outputs.movie.slow_down.at_break;
+    const Scene scene = break_pass ? with_break_instant(given_scene, quiet) : given_scene;
     RunOptions opts;
     opts.images = render && scene.outputs.any_image();
     const fs::path checkpoint_path = dir / kCheckpointFile;

@@ -625,10 +625,11 @@ void Loader::read_movie(const Field& section) {
                                 [&](const Field& item) { sd.at_s.push_back(number(item, at_least(0, "s"))); });
                   }, {"the instants the movie slows down around", "list", "s", "[]", "times >= 0 s"}},
                  {"at_perturbations", store(sd.at_perturbations), {"also slow down around each perturbation's start and end"}},
+                 {"at_break", store(sd.at_break), {"also slow down around the first break (the run is simulated once without pictures to find it)"}},
                  {"sim_seconds_per_video_second", store(sd.sim_seconds_per_video_second, above(0, "s")), {"the rate at the instants (below the movie's own)", "number", "s", "0 (no slow-down)", "(0, outputs.movie.sim_seconds_per_video_second) s"}},
                  {"width_s", store(sd.width_s, above(0, "s")), {"how far either side of an instant the movie is slowed (the rate's Gaussian width)"}},
              });
-         }, {"a time-lapse that slows down around instants (the keys below)", "map", "", "{}", "at_s, at_perturbations, sim_seconds_per_video_second, width_s"}},
+         }, {"a time-lapse that slows down around instants (the keys below)", "map", "", "{}", "at_s, at_perturbations, at_break, sim_seconds_per_video_second, width_s"}},
         {"layout",
          [&](const Field& f) {
              read_map(f, {
@@ -877,7 +878,7 @@ void Loader::check_relations() {
         const SlowDown& sd = o.movie.slow_down;
         if (sd.sim_seconds_per_video_second > 0 && !sd.active())
             fail(where_of("outputs.movie.slow_down.sim_seconds_per_video_second"), "outputs.movie.slow_down",
-                 "slows down nowhere; valid: a sim_seconds_per_video_second > 0 with at_s or at_perturbations: true");
+                 "slows down nowhere; valid: a sim_seconds_per_video_second > 0 with at_s, at_perturbations: true or at_break: true");
         if (sd.active()) {
             if (!(sd.sim_seconds_per_video_second < o.movie.sim_seconds_per_video_second))
                 fail(where_of("outputs.movie.slow_down.sim_seconds_per_video_second"),

@@ -24,6 +24,7 @@ void share_movie_clock(Scene& scene, const std::vector<double>& instants) {
     if (!sd.active()) return;
     sd.at_s = instants;
     sd.at_perturbations = false;
+    sd.at_break = false;
 }
 
 double movie_rate(const MovieOutput& movie, const std::vector<double>& instants, double t) {

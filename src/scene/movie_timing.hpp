@@ -20,7 +20,7 @@ std::vector<double> slow_down_instants(const Scene& scene);
 double movie_rate(const MovieOutput& movie, const std::vector<double>& instants, double t);
 
 // A sweep's movie plot puts every run on one clock: the slow-down (if any) keeps to `instants`
-// (the union of the runs' own) instead of each run's perturbations.
+// (the union of the runs' own) instead of each run's perturbations and break (which differ).
 void share_movie_clock(Scene& scene, const std::vector<double>& instants);
 
 // The frames' simulated times from outputs.movie.start_s up to time.end_s. At a constant rate,

@@ -122,9 +122,10 @@ enum class MovieFormat { mp4, png, both };
 struct SlowDown {
     std::vector<double> at_s;                 // instants to slow down around
     bool at_perturbations = false;            // also each perturbation's start and end
+    bool at_break = false;                    // also the first break (found by a first pass without pictures)
     double sim_seconds_per_video_second = 0;  // the rate at the instants; 0: no slow-down
     double width_s = 0.5;
-    bool active() const { return sim_seconds_per_video_second > 0 && (!at_s.empty() || at_perturbations); }
+    bool active() const { return sim_seconds_per_video_second > 0 && (!at_s.empty() || at_perturbations || at_break); }
 };
 
 // A timeseries column a movie's plot panel can show (outputs.movie.layout.panels).
