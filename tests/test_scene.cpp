@@ -487,6 +487,31 @@ TEST_F(SceneLoader, MovieCaptionsAreReadAndCheckedPerEntry) {
     expect_error(head + "    - 3\n", "4:outputs.movie.captions.0: ", {"must be a map"});
 }
 
+// A caption that no frame or snapshot can show, and slow-down windows the scene lists that overlap,
+// are bad input; the teaching arrows belong to the side view.
+TEST_F(SceneLoader, CaptionsOutsideTheRunOverlappingSlowDownsAndArrowsIn3dAreRefused) {
+    const std::string head = "time: {end_s: 0.02}\noutputs:\n  movie:\n    fps: 10\n    sim_seconds_per_video_second: 0.01\n";
+    expect_error(head + "    captions: [{from_s: 0.5, to_s: 0.6, text: late}]\n", "6:outputs.movie.captions.0: ",
+                 {"shows in no frame and no snapshot", "valid: an interval that holds a frame, inside [0, 0.02] s"});
+    // Between two frames (t = 0, 1, 2 ms ...): no frame shows it either.
+    expect_error(head + "    captions: [{from_s: 0.0102, to_s: 0.0108, text: between}]\n", "6:outputs.movie.captions.0: ",
+                 {"shows in no frame and no snapshot"});
+    // A snapshot inside the window is enough.
+    EXPECT_EQ(load("time: {end_s: 0.02}\noutputs:\n  snapshots: [0.0105]\n  movie:\n    fps: 10\n"
+                   "    sim_seconds_per_video_second: 0.01\n    captions: [{from_s: 0.0102, to_s: 0.0108, text: x}]\n")
+                  .outputs.movie.captions.size(),
+              1u);
+    expect_error(head + "    slow_down: {at_s: [0.01, 0.011], sim_seconds_per_video_second: 0.001, width_s: 0.003}\n",
+                 "6:outputs.movie.slow_down.at_s: ",
+                 {"windows around 0.01 s and 0.011 s overlap", "valid: instants at least 2 width_s apart, or a smaller width_s"});
+    EXPECT_TRUE(load(head + "    slow_down: {at_s: [0.004, 0.011], sim_seconds_per_video_second: 0.001, width_s: 0.003}\n")
+                    .outputs.movie.slow_down.active());
+    expect_error("render:\n  view: 3d\n  force_arrows: true\n", "3:render.force_arrows: ",
+                 {"applies to render.view: side only"});
+    expect_error("render:\n  view: 3d\n  velocity_arrows: true\n", "3:render.velocity_arrows: ",
+                 {"applies to render.view: side only"});
+}
+
 TEST_F(SceneLoader, ZoomInsetIsForTheSideViewOnly) {
     EXPECT_DOUBLE_EQ(load("render: {zoom_inset_m: 0.03}\n").render.zoom_inset_m, 0.03);
     expect_error("render: {zoom_inset_m: -0.01}\n", "1:render.zoom_inset_m: ", {">= 0 m"});

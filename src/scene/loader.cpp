@@ -892,6 +892,32 @@ void Loader::check_relations() {
                      "outputs.movie.slow_down.sim_seconds_per_video_second",
                      "gives more than the limit of " + std::to_string(kMaxMovieFrames) +
                          " frames per movie; valid: a faster slow-down rate, a narrower width_s or fewer instants");
+            // The instants the scene lists are windows of their own: two closer than 2 width_s
+            // would merge into one slow stretch that neither names (the perturbations' and the
+            // break's instants may merge: they are the scenario's, not a choice of frames).
+            std::vector<double> listed = sd.at_s;
+            std::sort(listed.begin(), listed.end());
+            for (std::size_t i = 1; i < listed.size(); ++i)
+                if (listed[i] - listed[i - 1] < 2 * sd.width_s)
+                    fail(where_of("outputs.movie.slow_down.at_s"), "outputs.movie.slow_down.at_s",
+                         "the slow-down windows around " + format(listed[i - 1]) + " s and " + format(listed[i]) +
+                             " s overlap (closer than 2 width_s = " + format(2 * sd.width_s) +
+                             " s); valid: instants at least 2 width_s apart, or a smaller width_s");
+        }
+        // A caption must show somewhere: in a frame or in a snapshot of the run.
+        const std::vector<double> frame_times = movie_frame_times(scene_, kMaxMovieFrames);
+        for (std::size_t i = 0; i < o.movie.captions.size(); ++i) {
+            const Caption& c = o.movie.captions[i];
+            const auto inside = [&](double ti) { return ti >= c.from_s && ti < c.to_s; };
+            if (std::any_of(frame_times.begin(), frame_times.end(), inside) ||
+                std::any_of(o.snapshot_times_s.begin(), o.snapshot_times_s.end(), inside))
+                continue;
+            const std::string key = "outputs.movie.captions." + std::to_string(i);
+            fail(where_of(key + ".from_s"), key,
+                 "shows in no frame and no snapshot: [" + format(c.from_s) + ", " + format(c.to_s) +
+                     ") s holds none of the movie's frames (t = " + format(o.movie.start_s) + " to " + format(t.end_s) +
+                     " s) or snapshots; valid: an interval that holds a frame, inside [" + format(o.movie.start_s) + ", " +
+                     format(t.end_s) + "] s");
         }
     }
     const RenderOptions& r = scene_.render;
