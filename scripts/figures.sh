@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the figures of the paper's Section 3 (docs/figures.md) into
 # renders/<sweep>/, renders the teaching demo, and copies the gallery pictures to docs/gallery/.
-# Usage: bash scripts/figures.sh [SWEEP_NAME ...]   (default: every scenes/*.sweep.yaml)
+# Usage: bash scripts/figures.sh [SWEEP_NAME ...]   (default: the figure sweeps, scenes/fig*.sweep.yaml and
+# the runnability map; the movie and lesson sweeps are made with --render, docs/figures.md)
 # The ensemble sweeps run one at a time on every core; the sweeps of single runs (and the
 # teaching demo), which could use one core only, run two at a time, one core each.
 set -euo pipefail
@@ -9,7 +10,7 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 sweeps=("$@")
 if [ ${#sweeps[@]} -eq 0 ]; then
-  for f in scenes/*.sweep.yaml; do sweeps+=("$(basename "$f" .sweep.yaml)"); done
+  for f in scenes/fig*.sweep.yaml scenes/runnability_map.sweep.yaml; do sweeps+=("$(basename "$f" .sweep.yaml)"); done
 fi
 ensembles=() singles=()
 for s in "${sweeps[@]}"; do
