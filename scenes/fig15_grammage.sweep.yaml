@@ -5,8 +5,9 @@ name: fig15_grammage
 scene: fig15_grammage.yaml
 set:
   # The threshold figure as an ensemble (docs/ensembles.md): 5 members per case with 1 %
-  # formation noise of grammage, E and roll-1 adhesion, running on past a break. A member stops
-  # at a runaway once, after the inputs' last change, phi1 is below -60 deg or the free web is
+  # formation noise of grammage, E and roll-1 adhesion. A member stops at its verdict: at a break
+  # (its largest strain past 4 %: a break is a break, whatever the web would do next), or at a
+  # runaway once, after the inputs' last change, phi1 is below -60 deg or the free web is
   # longer than 1.5 m (5x the steady web; recovering members stay under 1.05 m, failing ones
   # pass 1.5 m within 3 s of the change: docs/ensembles.md). A steady verdict
   # needs a settled 5 s window after the inputs' last change with a free web shorter than 0.5 m:
@@ -17,6 +18,7 @@ set:
   ensemble.seed: 1
   ensemble.formation.cv: 0.01
   ensemble.stop_at_verdict: true
+  time.stop_at_break: true
   verdict.runaway_web_length_m: 1.5
   verdict.settle_window_s: 5
   verdict.steady_web_length_max_m: 0.5

@@ -205,7 +205,9 @@ plot::Figure overlay(const SweepPlot& p, const Sweep& sweep, const fs::path& dir
         fig.caption = "Each curve is the median of " + std::to_string(sweep.members) +
                       " ensemble members, over their 10-90 % band (bands.csv; the members' runs are in runs/). " +
                       (scene.ensemble.stop_at_verdict
-                           ? "A curve ends once its members have stopped at their verdicts (runaway: φ_{1} below " +
+                           ? "A curve ends once its members have stopped at their verdicts (" +
+                                 std::string(scene.time.stop_at_break ? "break: the largest strain past the break strain; " : "") +
+                                 "runaway: φ_{1} below " +
                                  fmt("%g", scene.verdict.runaway_phi1_deg) + "° or a free web longer than " +
                                  fmt("%g", scene.verdict.runaway_web_length_m) +
                                  " m after the inputs' last change; steady: a settled " +
