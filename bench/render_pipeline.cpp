@@ -67,9 +67,7 @@ int main(int argc, char** argv) {
     RunOptions only_frames;
     simulate(scene, {&collect}, only_frames);
 
-    const RenderGeometry geo{scene.geometry.center_distance_m, scene.geometry.roll1_radius_m,
-                             scene.geometry.roll2_radius_m, scene.web.thickness_m, scene.web.width_m};
-    Renderer renderer(geo, render_settings_for(scene, 1280, 720));
+    Renderer renderer(render_geometry_of(scene), render_settings_for(scene, 1280, 720));
     std::vector<std::pair<double, double>> history;
     std::vector<Image> images;
     for (const Snapshot& s : collect.frames) {  // the encoder's input (not timed)

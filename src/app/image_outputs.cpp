@@ -45,12 +45,12 @@ RenderSettings render_settings_for(const Scene& scene, int width, int height) {
     return s;
 }
 
-namespace {
-
-RenderGeometry geometry_of(const Scene& s) {
+RenderGeometry render_geometry_of(const Scene& s) {
     return {s.geometry.center_distance_m, s.geometry.roll1_radius_m, s.geometry.roll2_radius_m, s.web.thickness_m,
             s.web.width_m};
 }
+
+namespace {
 
 enum class ItemKind { sample, frame, snapshot, barrier, end };
 
@@ -140,7 +140,7 @@ struct ImageOutputs::Impl {
     void movie_frame(std::optional<Renderer>& renderer, const Snapshot& snap, std::size_t history_size, bool again) {
         const MovieOutput& m = scene.outputs.movie;
         const int panel_w = m.layout.panels.empty() ? 0 : m.layout.panel_width_px;
-        if (!renderer) renderer.emplace(geometry_of(scene), render_settings_for(scene, m.width - panel_w, m.height));
+        if (!renderer) renderer.emplace(render_geometry_of(scene), render_settings_for(scene, m.width - panel_w, m.height));
         std::vector<std::pair<double, double>> seen;
         const std::vector<std::pair<double, double>>* shown = &history;
         if (history_size < history.size()) {
@@ -251,7 +251,7 @@ struct ImageOutputs::Impl {
                 if (item.kind == ItemKind::snapshot) {
                     const FrameInput in{&item.snap, &history};
                     if (!snapshot_renderer)
-                        snapshot_renderer.emplace(geometry_of(scene), render_settings_for(scene, scene.outputs.snapshot_width,
+                        snapshot_renderer.emplace(render_geometry_of(scene), render_settings_for(scene, scene.outputs.snapshot_width,
                                                                                          scene.outputs.snapshot_height));
                     write_png(dir / ("snapshot_" + format_number(item.snap.t_s) + ".png"), snapshot_renderer->render(in));
                     continue;

@@ -42,8 +42,10 @@ private:
     std::unique_ptr<Impl> impl_;
 };
 
-// The renderer settings a scene asks for (pictures of `width` x `height`).
+// The renderer settings a scene asks for (pictures of `width` x `height`), and its rolls and web.
 struct RenderSettings;
+struct RenderGeometry;
 RenderSettings render_settings_for(const Scene& scene, int width, int height);
+RenderGeometry render_geometry_of(const Scene& scene);
 
 }  // namespace opendraw

@@ -94,9 +94,13 @@ Image movie_panels(const Scene& scene, const std::vector<SampleRow>& rows, std::
         p.vlines.push_back({t_s, ""});  // the cursor
         fig.panels.push_back(std::move(p));
     }
+    return figure_image_sized(fig, scale, width_px, height_px);
+}
+
+Image figure_image_sized(const plot::Figure& fig, double scale, int width_px, int height_px) {
     Image img = plot::render_figure_image(fig, scale);
     if (img.width == width_px && img.height == height_px) return img;
-    // Rounding of the pt sizes: crop or pad (white) to the exact column.
+    // Rounding of the pt sizes: crop or pad (white) to the exact size.
     Image out(width_px, height_px);
     std::fill(out.rgb.begin(), out.rgb.end(), std::uint8_t{255});
     for (int y = 0; y < std::min(height_px, img.height); ++y)

@@ -8,6 +8,7 @@
 
 #include "encode/image.hpp"
 #include "observe/snapshot.hpp"
+#include "plot/plot.hpp"
 #include "scene/scene.hpp"
 
 namespace opendraw {
@@ -26,6 +27,10 @@ struct SampleRow {
 // The column for the frame at t_s from the first `count` rows, width_px x height_px.
 Image movie_panels(const Scene& scene, const std::vector<SampleRow>& rows, std::size_t count, double t_s, int width_px,
                    int height_px);
+
+// A figure rasterised at `scale` pixels per pt to exactly width_px x height_px: the pt sizes
+// round, so it is cropped or padded (white) to the size a movie frame has room for.
+Image figure_image_sized(const plot::Figure& fig, double scale, int width_px, int height_px);
 
 // The frame: the view (left) and the panels (right) side by side; both of the frame's height.
 Image side_by_side(const Image& left, const Image& right);

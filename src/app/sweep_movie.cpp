@@ -17,6 +17,7 @@
 #include <string>
 
 #include "app/image_outputs.hpp"
+#include "app/movie_panels.hpp"
 #include "app/quantity_axis.hpp"
 #include "app/running_mean.hpp"
 #include "app/sweep.hpp"
@@ -46,11 +47,6 @@ struct Pane {
     std::unique_ptr<Renderer> renderer;
     std::optional<Image> last;  // the pane once its run has ended, drawn once
 };
-
-RenderGeometry geometry_of(const Scene& s) {
-    return {s.geometry.center_distance_m, s.geometry.roll1_radius_m, s.geometry.roll2_radius_m, s.web.thickness_m,
-            s.web.width_m};
-}
 
 RenderSettings pane_settings(const Pane& p, const SweepPlot& plot, bool first) {
     RenderSettings s = render_settings_for(p.scene, plot.pane_width_px, plot.pane_height_px);
@@ -127,13 +123,7 @@ Image plot_at(const std::vector<Pane>& panes, const SweepPlot& plot, double t, d
     if (std::isfinite(lo) && hi > lo) panel.yrange = std::pair{lo, hi};
     panel.vlines.push_back({t, ""});  // the cursor
     fig.panels.push_back(std::move(panel));
-    Image img = plot::render_figure_image(fig, scale);
-    if (img.width == w && img.height == h) return img;
-    Image out(w, h);  // rounding of the pt sizes: crop or pad (white) to the exact size
-    std::fill(out.rgb.begin(), out.rgb.end(), std::uint8_t{255});
-    for (int y = 0; y < std::min(h, img.height); ++y)
-        std::memcpy(out.pixel(0, y), img.pixel(0, y), 3 * static_cast<std::size_t>(std::min(w, img.width)));
-    return out;
+    return figure_image_sized(fig, scale, w, h);
 }
 
 }  // namespace
@@ -248,7 +238,7 @@ std::vector<fs::path> draw_sweep_movie(const Sweep& sweep, const SweepPlot& plot
                     Pane& p = panes[static_cast<std::size_t>(i)];
                     const int x0 = column ? 0 : i * pw, y0 = column ? i * ph : 0;
                     if (k < p.frames.size()) {
-                        if (!p.renderer) p.renderer = std::make_unique<Renderer>(geometry_of(p.scene), pane_settings(p, plot, i == 0));
+                        if (!p.renderer) p.renderer = std::make_unique<Renderer>(render_geometry_of(p.scene), pane_settings(p, plot, i == 0));
                         const FrameInput in{&p.frames[k], nullptr, m.slow_down.active() ? movie_rate(m, instants, t) : 0.0};
                         blit(frame, p.renderer->render(in), x0, y0);
                         continue;
@@ -257,7 +247,7 @@ std::vector<fs::path> draw_sweep_movie(const Sweep& sweep, const SweepPlot& plot
                         RenderSettings s = pane_settings(p, plot, i == 0);
                         s.captions = {{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), ended_note(p)}};
                         p.renderer.reset();
-                        p.last = Renderer(geometry_of(p.scene), s).render(FrameInput{&p.frames.back(), nullptr, 0.0});
+                        p.last = Renderer(render_geometry_of(p.scene), s).render(FrameInput{&p.frames.back(), nullptr, 0.0});
                     }
                     blit(frame, *p.last, x0, y0);
                 }
