@@ -15,6 +15,7 @@
 
 #include "cli_helpers.hpp"
 #include "encode/mp4.hpp"
+#include "encode/rgb_to_yuv.hpp"
 #include "video_probe.hpp"
 
 using opendraw::Image;
@@ -155,6 +156,54 @@ TEST_F(Mp4Test, ColoursSurviveWithTheBt709Matrix) {
     EXPECT_LE(max_block_error(bt709, kGreen), 3);
     // Decoding as BT.601 visibly shifts the green: the encoder really used BT.709.
     EXPECT_GT(max_block_error(decode_frame_rgb(movie_.string(), 20, SWS_CS_ITU601), kGreen), 15);
+}
+
+// The converter against BT.709's definition (ITU-R BT.709-6 items 3.2-3.5, limited range) in
+// doubles: within one code value (the fixed point's rounding can land on the other side of a half).
+TEST(RgbToYuv, MatchesTheBt709DefinitionWithinOneCodeValue) {
+    const int w = 64, h = 32;
+    Image img(w, h);
+    std::uint32_t state = 12345;  // every byte pattern, not only smooth ones
+    for (std::uint8_t& c : img.rgb) c = static_cast<std::uint8_t>((state = state * 1664525u + 1013904223u) >> 24);
+    std::vector<std::uint8_t> y(w * h), u(w * h / 4), v(w * h / 4);
+    opendraw::rgb_to_yuv420_bt709(img, {y.data(), u.data(), v.data(), w, w / 2});
+    const double kr = 0.2126, kb = 0.0722, kg = 1 - kr - kb;
+    auto luma = [&](double r, double g, double b) { return kr * r + kg * g + kb * b; };
+    int worst = 0;
+    for (int row = 0; row < h; ++row)
+        for (int x = 0; x < w; ++x) {
+            const std::uint8_t* p = img.pixel(x, row);
+            const double expected = 16 + 219 * luma(p[0], p[1], p[2]) / 255;
+            worst = std::max(worst, static_cast<int>(std::ceil(std::abs(y[row * w + x] - expected) - 0.5)));
+        }
+    for (int row = 0; row < h / 2; ++row)
+        for (int x = 0; x < w / 2; ++x) {
+            double m[3] = {0, 0, 0};
+            for (int dy = 0; dy < 2; ++dy)
+                for (int dx = 0; dx < 2; ++dx)
+                    for (int c = 0; c < 3; ++c) m[c] += img.pixel(2 * x + dx, 2 * row + dy)[c] / 4.0;
+            const double lm = luma(m[0], m[1], m[2]);
+            const double cb = 128 + 224 * (m[2] - lm) / (2 * (1 - kb)) / 255, cr = 128 + 224 * (m[0] - lm) / (2 * (1 - kr)) / 255;
+            worst = std::max(worst, static_cast<int>(std::ceil(std::abs(u[row * w / 2 + x] - cb) - 0.5)));
+            worst = std::max(worst, static_cast<int>(std::ceil(std::abs(v[row * w / 2 + x] - cr) - 0.5)));
+        }
+    EXPECT_LE(worst, 1);
+}
+
+TEST(RgbToYuv, BlackWhiteAndTheRedPrimaryLandOnTheirCodes) {
+    const std::uint8_t colours[3][3] = {{0, 0, 0}, {255, 255, 255}, {255, 0, 0}};
+    // BT.709 limited range: black (16, 128, 128), white (235, 128, 128), red (63, 102, 240).
+    const int expected[3][3] = {{16, 128, 128}, {235, 128, 128}, {63, 102, 240}};
+    for (int k = 0; k < 3; ++k) {
+        Image img(2, 2);
+        for (int i = 0; i < 4; ++i) std::memcpy(img.rgb.data() + 3 * i, colours[k], 3);
+        std::uint8_t y[4], u, v;
+        opendraw::rgb_to_yuv420_bt709(img, {y, &u, &v, 2, 1});
+        EXPECT_EQ(y[0], expected[k][0]) << k;
+        EXPECT_EQ(y[3], expected[k][0]) << k;
+        EXPECT_EQ(u, expected[k][1]) << k;
+        EXPECT_EQ(v, expected[k][2]) << k;
+    }
 }
 
 // While alive, allocations come from recycled memory full of junk, as in a process that has been

@@ -1,5 +1,7 @@
 #include "encode/mp4.hpp"
 
+#include "encode/rgb_to_yuv.hpp"
+
 #include <unistd.h>
 
 #include <cstdint>
@@ -14,7 +16,6 @@ extern "C" {
 #include <libavutil/cpu.h>
 #include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
-#include <libswscale/swscale.h>
 }
 
 namespace opendraw {
@@ -36,9 +37,6 @@ struct FrameDeleter {
 struct PacketDeleter {
     void operator()(AVPacket* p) const { av_packet_free(&p); }
 };
-struct SwsDeleter {
-    void operator()(SwsContext* s) const { sws_freeContext(s); }
-};
 // Closing the file here, not in finish(), is what makes the no-trailer path of the destructor work.
 struct OutputContextDeleter {
     void operator()(AVFormatContext* f) const {
@@ -56,8 +54,6 @@ struct Mp4Writer::Impl {
     const AVCodec* codec = nullptr;
     std::unique_ptr<AVCodecContext, CodecContextDeleter> encoder;  // of the open segment, if any
     AVCodecParameters* parameters = nullptr;                       // the stream's, from the first encoder
-    std::unique_ptr<SwsContext, SwsDeleter> sws;
-    std::unique_ptr<AVFrame, FrameDeleter> rgb;    // padded copy of the caller's picture, fed to sws_scale
     std::unique_ptr<AVFrame, FrameDeleter> frame;  // yuv420p, fed to the encoder
     std::unique_ptr<AVPacket, PacketDeleter> packet;
     std::FILE* packets = nullptr;  // the encoded segments, muxed into the MP4 by finish()
@@ -213,34 +209,16 @@ Mp4Writer::Mp4Writer(const std::filesystem::path& path, const Mp4Settings& setti
     if (!m.codec) m.fail("finding the libx264 encoder", AVERROR_ENCODER_NOT_FOUND);
     m.open_encoder();  // checks the settings before any file exists
 
-    m.sws.reset(sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGB24, settings.width, settings.height,
-                               AV_PIX_FMT_YUV420P, SWS_BILINEAR | SWS_ACCURATE_RND, nullptr, nullptr, nullptr));
-    if (!m.sws) m.fail("creating the RGB to YUV converter", AVERROR(EINVAL));
-    // sws_scale defaults to BT.601: write BT.709 limited range to match the tags. The source
-    // table is ignored for RGB input; 1 = full-range source, 0 = limited-range destination.
-    const int* bt709 = sws_getCoefficients(SWS_CS_ITU709);
-    if (sws_setColorspaceDetails(m.sws.get(), bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16) < 0)
-        m.fail("setting BT.709 conversion", AVERROR(ENOSYS));
-
-    m.rgb.reset(av_frame_alloc());
     m.frame.reset(av_frame_alloc());
     m.packet.reset(av_packet_alloc());
-    if (!m.rgb || !m.frame || !m.packet) m.fail("allocating frames and packet", AVERROR(ENOMEM));
-    // sws_scale's SIMD input converters read up to 16 bytes at a time and run past the end of an
-    // unpadded picture (valgrind: 4 bytes past Image::rgb for 320x180), so the converter reads an
-    // FFmpeg-allocated copy with aligned rows and padding instead of the caller's buffer. Both
-    // buffers are zeroed once so that no byte anyone reads beyond the picture is uninitialised.
-    m.rgb->format = AV_PIX_FMT_RGB24;
-    m.rgb->width = settings.width;
-    m.rgb->height = settings.height;
-    m.check(av_frame_get_buffer(m.rgb.get(), 0), "allocating the RGB frame buffer");
+    if (!m.frame || !m.packet) m.fail("allocating frames and packet", AVERROR(ENOMEM));
+    // Zeroed once, padding included, so that no byte the encoder reads is uninitialised.
     m.frame->format = AV_PIX_FMT_YUV420P;
     m.frame->width = settings.width;
     m.frame->height = settings.height;
     m.check(av_frame_get_buffer(m.frame.get(), 0), "allocating the frame buffer");
-    for (AVFrame* f : {m.rgb.get(), m.frame.get()})
-        for (AVBufferRef* buf : f->buf)
-            if (buf) std::memset(buf->data, 0, buf->size);
+    for (AVBufferRef* buf : m.frame->buf)
+        if (buf) std::memset(buf->data, 0, buf->size);
 
     if (resume) {
         // The packets file as it was at the segment boundary the checkpoint recorded.
@@ -272,9 +250,8 @@ void Mp4Writer::add_frame(const Image& image) {
     if (!m.encoder) m.open_encoder();
     // The encoder may still reference the previous picture's buffer.
     m.check(av_frame_make_writable(m.frame.get()), "preparing the frame");
-    av_image_copy_plane(m.rgb->data[0], m.rgb->linesize[0], image.rgb.data(), 3 * image.width, 3 * image.width,
-                        image.height);
-    sws_scale(m.sws.get(), m.rgb->data, m.rgb->linesize, 0, image.height, m.frame->data, m.frame->linesize);
+    rgb_to_yuv420_bt709(image, {m.frame->data[0], m.frame->data[1], m.frame->data[2], m.frame->linesize[0],
+                                m.frame->linesize[1]});
     m.frame->pts = m.frames;
     m.check(avcodec_send_frame(m.encoder.get(), m.frame.get()), "encoding frame " + std::to_string(m.frames));
     m.write_packets();
