@@ -52,10 +52,10 @@ Scene movie_scene(int frames, const std::string& preset) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    const int frames = argc > 1 ? std::atoi(argv[1]) : 150;
+    const int frames = argc > 1 ? std::atoi(argv[1]) : 600;  // the main command's movie
     const std::string preset = argc > 2 ? argv[2] : "ultrafast";
     if (argc > 3 || frames < 2 || frames > 100000) {
-        std::fprintf(stderr, "usage: bench_render_pipeline [FRAMES (2-100000, default 150)] [X264_PRESET (default ultrafast)]\n");
+        std::fprintf(stderr, "usage: bench_render_pipeline [FRAMES (2-100000, default 600)] [X264_PRESET (default ultrafast)]\n");
         return 2;
     }
     const Scene scene = movie_scene(frames, preset);
@@ -74,12 +74,21 @@ int main(int argc, char** argv) {
         history.emplace_back(s.t_s, s.eps_T);
         images.push_back(renderer.render({&s, &history}));
     }
-    // The stages in rounds, alternated, each timed by its median round: this VM's speed drifts by
-    // up to 1.5x over seconds, which timed one after the other would put into the ratios.
-    constexpr int kRounds = 3;
-    std::vector<double> render_w, render_c, floor_w, encode_w, encode_c, full_w, full_c;
+    // The stages in rounds, alternated: this VM's speed drifts by up to 1.5x over seconds, which
+    // timed one after the other would put into the ratios. Each stage is timed by its median
+    // round, and the full run's ratio to rendering is the median of the rounds' own ratios
+    // (rendering and the full run of one round are seconds apart).
+    constexpr int kRounds = 5;
+    std::vector<double> sim_w, render_w, render_c, floor_w, encode_w, encode_c, full_w, full_c;
     GlContext floor_gl(1280, 720, scene.render.msaa_samples);
     for (int round = 0; round < kRounds; ++round) {
+        // Simulation alone, the movie's lead-in included.
+        {
+            Collect again;
+            const auto t0 = Clock::now();
+            simulate(scene, {&again}, only_frames);
+            sim_w.push_back(seconds(t0));
+        }
         // Rendering alone, each frame dropped before the next as the movie worker does (keeping
         // them all would time the page faults of 2.7 MB of fresh memory a frame, about 2 ms).
         history.clear();
@@ -123,6 +132,8 @@ int main(int argc, char** argv) {
         std::sort(v.begin(), v.end());
         return v[v.size() / 2];
     };
+    std::vector<double> full_vs_render;
+    for (int r = 0; r < kRounds; ++r) full_vs_render.push_back(render_w[r] / full_w[r]);
     const double render_s = median(render_w), render_cpu = median(render_c), floor_s = median(floor_w);
     const double encode_s = median(encode_w), encode_cpu = median(encode_c), full_s = median(full_w), full_cpu = median(full_c);
     std::printf("(median of %d alternated rounds; full run's wall over the rounds: %.3f-%.3f s)\n", kRounds,
@@ -130,17 +141,23 @@ int main(int argc, char** argv) {
 
     const double n = static_cast<double>(images.size());
     const double render_fps = n / render_s, encode_fps = n / encode_s, full_fps = n / full_s, floor_fps = n / floor_s;
-    const double slower = std::min(render_fps, encode_fps);
+    const double sim_fps = n / median(sim_w);
+    const double slower = std::min({render_fps, encode_fps, sim_fps});
     std::printf("| stage (%zu frames, 1280x720, 4x MSAA, x264 %s) | fps | vs slower stage | CPU ms per frame | cores busy |\n",
                 images.size(), preset.c_str());
     std::printf("| --- | --- | --- | --- | --- |\n");
     std::printf("| rendering alone | %.1f | %.2f | %.1f | %.2f |\n", render_fps, render_fps / slower, 1e3 * render_cpu / n,
                 render_cpu / render_s);
+    std::printf("| simulation alone (its %.2f s lead-in included) | %.1f | %.2f | | |\n", scene.outputs.movie.start_s,
+                sim_fps, sim_fps / slower);
     std::printf("| encoding alone | %.1f | %.2f | %.1f | %.2f |\n", encode_fps, encode_fps / slower, 1e3 * encode_cpu / n,
                 encode_cpu / encode_s);
     std::printf("| full run (simulate + render + encode) | %.1f | %.2f | %.1f | %.2f |\n", full_fps, full_fps / slower,
                 1e3 * full_cpu / n, full_cpu / full_s);
-    std::printf("\nfloor (clear, resolve, read back): %.1f fps; rendering is %.2f of the floor's rate\n", floor_fps,
+    std::printf("\nfull run against rendering, round by round: median %.2f, %.2f-%.2f\n", median(full_vs_render),
+                *std::min_element(full_vs_render.begin(), full_vs_render.end()),
+                *std::max_element(full_vs_render.begin(), full_vs_render.end()));
+    std::printf("floor (clear, resolve, read back): %.1f fps; rendering is %.2f of the floor's rate\n", floor_fps,
                 render_fps / floor_fps);
     // The full run cannot beat its CPU per frame spread over every core: the bound, against the
     // slower stage, that no scheduling of the three stages can pass on this machine.

@@ -5,6 +5,7 @@
 
 #include <GL/osmesa.h>
 
+#include <bit>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -83,10 +84,19 @@ Image GlContext::end_frame() {
     for (int y = 0; y < height_; ++y) {
         const std::uint8_t* src = readback_.data() + static_cast<std::size_t>(height_ - 1 - y) * width_ * 4;
         std::uint8_t* dst = img.pixel(0, y);
-        // A word per pixel, its alpha byte overwritten by the next pixel's red (a byte loop took
-        // about 2.5 ms of a 1280x720 frame, as long as the resolve).
-        for (int x = 0; x + 1 < width_; ++x) std::memcpy(dst + 3 * x, src + 4 * x, 4);
-        std::memcpy(dst + 3 * (width_ - 1), src + 4 * (width_ - 1), 3);
+        // Four pixels as three words, the alpha bytes shifted out (a byte loop took about 2.5 ms of
+        // a 1280x720 frame, as long as the resolve). Little-endian words: RGBA is R | G << 8 | ....
+        static_assert(std::endian::native == std::endian::little);
+        int x = 0;
+        for (; x + 4 <= width_; x += 4) {
+            std::uint32_t p[4], w[3];
+            std::memcpy(p, src + 4 * x, 16);
+            w[0] = (p[0] & 0xFFFFFFu) | (p[1] << 24);
+            w[1] = ((p[1] >> 8) & 0xFFFFu) | (p[2] << 16);
+            w[2] = ((p[2] >> 16) & 0xFFu) | (p[3] << 8);
+            std::memcpy(dst + 3 * x, w, 12);
+        }
+        for (; x < width_; ++x) std::memcpy(dst + 3 * x, src + 4 * x, 3);
     }
     return img;
 }
