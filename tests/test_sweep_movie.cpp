@@ -143,3 +143,25 @@ TEST(SweepMovie, MadeOnlyFromRenderedRunsAndRedrawnByteForByte) {
     EXPECT_FALSE(fs::exists(dir / "out/runs/001" / kFrameStatesFile));
     fs::remove_all(dir);
 }
+
+// An ensemble's case shows its member 0: the other members make no frames (no states, no MP4),
+// and the movie is the same as that of a sweep without the other members.
+TEST(SweepMovie, OnlyMemberZeroOfAnEnsembleMakesFrames) {
+    const fs::path dir = scratch_dir("sweep_movie_ensemble");
+    write_text(dir / "m.yaml", kScene);
+    const std::string plain = kSweep;
+    const std::size_t runs = plain.find("runs:");
+    const std::string sweep =
+        plain.substr(0, runs) + "set: {ensemble.members: 2, ensemble.initial_jitter: 1.0e-9}\n" + plain.substr(runs);
+    write_text(dir / "s.sweep.yaml", sweep);
+    const CommandResult r = run_opendraw(dir, "sweep s.sweep.yaml --render --out out --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    // Runs 0 and 1 are case a's members 0 and 1, runs 2 and 3 case b's.
+    for (const char* run : {"000", "002"}) EXPECT_TRUE(fs::exists(dir / "out/runs" / run / kFrameStatesFile)) << run;
+    for (const char* run : {"001", "003"}) {
+        EXPECT_FALSE(fs::exists(dir / "out/runs" / run / kFrameStatesFile)) << run;
+        EXPECT_FALSE(fs::exists(dir / "out/runs" / run / "movie.mp4")) << run;
+    }
+    EXPECT_FALSE(read_text(dir / "out/cmp.mp4").empty());
+    fs::remove_all(dir);
+}

@@ -171,7 +171,10 @@ int run_sweep(Sweep sweep, const CliArgs& args) {
                 continue;
             }
             try {
-                Scene scene = load_scene(sweep.scene_path, run.sets);
+                // A movie plot shows an ensemble's member 0; the other members make no frames.
+                std::vector<std::string> sets = run.sets;
+                if (sweep.movie && run.member > 0) sets.push_back("outputs.movie.enabled=false");
+                Scene scene = load_scene(sweep.scene_path, sets);
                 scene.name = sweep.name + "/" + sweep_run_dir(sweep, "", run.index).filename().string();
                 if (sweep.movie) share_movie_clock(scene, sweep.movie_clock_instants_s);
                 const fs::path run_dir = sweep_run_dir(sweep, dir, run.index);
