@@ -1,4 +1,5 @@
 #include "app/image_outputs.hpp"
+#include "app/encoder_priority.hpp"
 
 #include <condition_variable>
 #include <cstdint>
@@ -177,6 +178,7 @@ struct ImageOutputs::Impl {
     }
 
     void encode() {
+        lower_this_threads_priority_for_encoding();
         try {
             for (;;) {
                 Image img;

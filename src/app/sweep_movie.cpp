@@ -1,4 +1,5 @@
 #include "app/sweep_movie.hpp"
+#include "app/encoder_priority.hpp"
 
 #include <unistd.h>
 
@@ -205,6 +206,7 @@ std::vector<fs::path> draw_sweep_movie(const Sweep& sweep, const SweepPlot& plot
     try {
         Mp4Writer writer(partial, settings);
         std::thread encoder([&] {
+            lower_this_threads_priority_for_encoding();
             try {
                 for (;;) {
                     std::unique_lock lock(mutex);
