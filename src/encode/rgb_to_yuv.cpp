@@ -1,6 +1,5 @@
 #include "encode/rgb_to_yuv.hpp"
 
-
 namespace opendraw {
 
 namespace {
