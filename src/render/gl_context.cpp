@@ -73,6 +73,7 @@ void GlContext::begin_frame(float r, float g, float b, bool depth) {
 }
 
 Image GlContext::end_frame() {
+    static_assert(std::endian::native == std::endian::little);  // the read-back copy's word layout
     glBindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -86,7 +87,6 @@ Image GlContext::end_frame() {
         std::uint8_t* dst = img.pixel(0, y);
         // Four pixels as three words, the alpha bytes shifted out (a byte loop took about 2.5 ms of
         // a 1280x720 frame, as long as the resolve). Little-endian words: RGBA is R | G << 8 | ....
-        static_assert(std::endian::native == std::endian::little);
         int x = 0;
         for (; x + 4 <= width_; x += 4) {
             std::uint32_t p[4], w[3];
