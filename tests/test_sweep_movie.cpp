@@ -144,8 +144,7 @@ TEST(SweepMovie, MadeOnlyFromRenderedRunsAndRedrawnByteForByte) {
     fs::remove_all(dir);
 }
 
-// An ensemble's case shows its member 0: the other members make no frames (no states, no MP4),
-// and the movie is the same as that of a sweep without the other members.
+// An ensemble's case shows its member 0: the other members make no frames (no states, no MP4).
 TEST(SweepMovie, OnlyMemberZeroOfAnEnsembleMakesFrames) {
     const fs::path dir = scratch_dir("sweep_movie_ensemble");
     write_text(dir / "m.yaml", kScene);
